@@ -1,0 +1,17 @@
+# fsi::solid — the solid solver library (src/), and the `solid` executable (app/main.cpp) in build/bin/.
+file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(_src)
+  add_library(fsi_solid STATIC ${_src})
+  target_include_directories(fsi_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(fsi_solid PUBLIC fsi::common fsi::coupler)
+else()
+  add_library(fsi_solid INTERFACE)
+  target_include_directories(fsi_solid INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(fsi_solid INTERFACE fsi::common fsi::coupler)
+endif()
+add_library(fsi::solid ALIAS fsi_solid)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+  add_executable(solid app/main.cpp)
+  target_link_libraries(solid PRIVATE fsi::solid)
+endif()
