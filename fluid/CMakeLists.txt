@@ -4,6 +4,8 @@ if(_src)
   add_library(fsi_fluid STATIC ${_src})
   target_include_directories(fsi_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(fsi_fluid PUBLIC fsi::common fsi::coupler)
+  # Pressure solvers: CHOLMOD (sparse direct, rank 0) and hypre (BoomerAMG + PCG, distributed).
+  target_link_libraries(fsi_fluid PUBLIC fsi_dep::suitesparse fsi_dep::hypre)
 else()
   add_library(fsi_fluid INTERFACE)
   target_include_directories(fsi_fluid INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,73 @@
+#pragma once
+// Boundary conditions bound to a distributed mesh: which local nodes carry which condition, with
+// the geometric data they need (parabola extents, flux normalisation, slip normals, outlet
+// tractions). See boundary_conditions.hpp for the conditions and the precedence rule at shared
+// nodes.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fsi/common/distributed_mesh.hpp"
+#include "fsi/common/halo_exchange.hpp"
+#include "fsi/fluid/boundary_conditions.hpp"
+
+namespace fsi::fluid {
+
+class BoundaryState {
+ public:
+  /// @brief Bind the conditions to the mesh. Throws fsi::common::Error on every rank, before any
+  /// step, when a tag is not in the mesh (naming the config location, the tag and the mesh's tags),
+  /// when a tag has no facets, when a direction has the wrong size, or when a flow-rate tag has
+  /// zero flux area. @note Collective over mesh.comm.
+  BoundaryState(const common::DistributedMesh& mesh, std::span<const BoundaryConditionSpec> specs,
+                common::HaloExchange& halo);
+
+  /// @brief Set u (dim per local node, owned and ghost) to the Dirichlet data at time t (eq. 3).
+  void apply_velocity(double t, std::span<double> u) const;
+  /// @brief Remove the normal component at slip nodes (not at velocity-Dirichlet nodes).
+  void apply_slip(std::span<double> u) const;
+  /// @brief b += outlet traction term, -(p_out(t)/rho) int_Gamma N_a n (for pressure outlets with
+  /// p_out != 0; traction-free outlets add nothing). rho: the fluid density.
+  void add_outlet_traction(double t, double density, std::span<double> b) const;
+  /// @brief Phi_D = p_out(t)/rho at the outlet nodes of `phi` (local nodes).
+  void apply_pressure(double t, double density, std::span<double> phi) const;
+
+  /// 1 for local nodes with a velocity Dirichlet condition, else 0.
+  const std::vector<char>& velocity_dirichlet() const { return velocity_dirichlet_; }
+  /// 1 for local nodes with a pressure (outlet) Dirichlet condition, else 0.
+  const std::vector<char>& pressure_dirichlet() const { return pressure_dirichlet_; }
+  bool has_pressure_outlet() const { return has_outlet_; }
+  bool has_slip() const { return !slip_nodes_.empty(); }
+  /// @brief Largest |u| the Dirichlet data can reach over the run (time-function bounds).
+  double max_boundary_speed() const { return max_boundary_speed_; }
+  /// @brief Local nodes of a tag (sorted, owned and ghost). Throws like the constructor for an
+  /// unknown tag.
+  std::vector<std::int32_t> tag_nodes(const std::string& tag, const std::string& where) const;
+
+ private:
+  struct VelocityGroup {  ///< nodes that take the data of one velocity condition
+    std::vector<std::int32_t> nodes;
+    std::vector<double> shape;  ///< dim per node: shape(x) * direction * flux scaling
+    TimeFunction amplitude;
+  };
+  struct OutletGroup {
+    std::vector<std::int32_t> nodes;
+    TimeFunction pressure;  ///< Pa
+    std::vector<std::int32_t> traction_nodes;
+    std::vector<double> traction_weight;  ///< dim per traction node: int_Gamma N_a n
+  };
+  const common::DistributedMesh& mesh_;
+  int dim_ = 0;
+  std::vector<VelocityGroup> velocity_groups_;
+  std::vector<OutletGroup> outlets_;
+  std::vector<std::int32_t> slip_nodes_;
+  std::vector<double>
+      slip_frames_;             ///< dim*dim per slip node: orthonormal normals (rows), zero-padded
+  std::vector<int> slip_rank_;  ///< number of normals per slip node
+  std::vector<char> velocity_dirichlet_;
+  std::vector<char> pressure_dirichlet_;
+  bool has_outlet_ = false;
+  double max_boundary_speed_ = 0.0;
+};
+
+}  // namespace fsi::fluid
