@@ -1,0 +1,54 @@
+#pragma once
+// The `coupling:` block of a solid.yaml: present means the scene is coupled (seed Algorithm 1) and
+// the solid program runs its coupled driver (coupled_solid_driver.hpp) in FSI mode instead of its
+// own dynamics.
+//
+//   coupling:
+//     transport: {kind: mpmd}     # same keys as the fluid's coupling.transport
+//     fluid_density: 1000         # kg/m^3: rho_f, for the extra inertia (rho_s - rho_f) and the
+//                                 # flag force; the handshake checks it equals the fluid's density
+//     safety: 0.5                 # dt = safety * critical step (coupled_critical_step.hpp)
+//     check_time_step: true       # refuse a fixed time.dt above the critical step
+//     extra_inertia: true         # carry (rho_s - rho_f) on the solid side (coupled_extra_inertia)
+//     max_speed: 0                # m/s, stop when a node moves faster (0: the wave speed)
+//     points: [{name: A, x: [0.6, 0.2]}]   # material points reported as tip_x, tip_y, ...
+//
+// The time step and the end time come from the solid.yaml `time:` block (dt optional: absent
+// means the agreed automatic step, coupled_time_step.hpp).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fsi/common/config_block.hpp"
+#include "fsi/coupler/settings.hpp"
+
+namespace fsi::solid {
+
+/// @brief A named material point whose displacement is recorded (Turek-Hron point A).
+struct CoupledPoint {
+  std::string name;
+  std::vector<double> x;  ///< reference position, dim values
+  std::string where;      ///< config location, for errors
+};
+
+/// @brief Settings of the solid program in a coupled run (the solid.yaml `coupling:` block).
+struct CoupledSolidSettings {
+  coupler::TransportSettings transport;
+  double fluid_density = 0.0;  ///< rho_f (kg/m^3), required
+  double safety = 0.5;         ///< on the critical step
+  bool check_time_step = true;
+  bool extra_inertia = true;
+  double max_speed = 0.0;  ///< 0: the dilatational wave speed of the solid
+  std::vector<CoupledPoint> points;
+};
+
+/// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that
+/// selects the coupled driver. Throws fsi::common::Error for an unreadable or malformed file.
+bool config_is_coupled(const std::filesystem::path& config_file);
+
+/// @brief Read the `coupling` block of the solid config's root; std::nullopt when absent.
+/// Every key is documented where it is read (coupled_solid_settings.cpp).
+std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::Block root);
+
+}  // namespace fsi::solid
