@@ -59,8 +59,8 @@ Mesh load_mesh(const MeshSpec& spec);
 
 /// @brief Collective over comm: rank 0 meshes the .geo (if any), the outcome is broadcast (so a
 /// Gmsh error throws the same Error on every rank instead of leaving the others waiting), then
-/// every rank reads the .msh. output_dir must be visible to all ranks (one machine, or a shared
-/// file system).
+/// every rank reads the whole .msh, and the ranks agree on the outcome of the read before
+/// returning. output_dir must be visible to all ranks (one machine, or a shared file system).
 Mesh load_mesh(const MeshSpec& spec, MPI_Comm comm);
 
 }  // namespace fsi::common
