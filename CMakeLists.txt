@@ -38,6 +38,10 @@ add_subdirectory(common)
 add_subdirectory(coupler)
 add_subdirectory(fluid)
 add_subdirectory(solid)
+# Launchers (fsirun, fsi-plot-tip) copied into build/bin beside the programs.
+if(EXISTS ${PROJECT_SOURCE_DIR}/scripts/CMakeLists.txt)
+  include(${PROJECT_SOURCE_DIR}/scripts/CMakeLists.txt)
+endif()
 
 if(FSI_BUILD_TESTS)
   enable_testing()
