@@ -40,7 +40,8 @@ double global_dot(MPI_Comm comm, std::span<const double> a, std::span<const doub
 /// @brief Euclidean norm over owned entries: sqrt(global_dot(a, a)).
 double global_norm(MPI_Comm comm, std::span<const double> a, std::int32_t num_owned,
                    int block_size);
-/// @brief Maximum absolute value over owned entries (0 when no rank owns an entry).
+/// @brief Maximum absolute value over owned entries (0 when no rank owns an entry; NaN when any
+/// owned value is NaN, so that a divergence check cannot miss it).
 double global_max_abs(MPI_Comm comm, std::span<const double> a, std::int32_t num_owned,
                       int block_size);
 /// @brief Sum over owned entries of all values (e.g. total nodal force, mass, flux).

@@ -1,0 +1,207 @@
+#pragma once
+// Small structured meshes built in code for the parallel and I/O tests (no Gmsh needed).
+//
+//   unit_square_tri3(n)   n x n squares of [0,1]^2, each split into 2 triangles; (n+1)^2 nodes
+//   unit_cube_tet4(n)     n^3 cubes of [0,1]^3, each split into 6 tetrahedra around its main
+//                         diagonal (Kuhn subdivision: conforming across cubes); (n+1)^3 nodes
+//   to_quadratic(mesh)    adds one mid-edge node per edge: tri3 -> tri6, tet4 -> tet10 (Gmsh order)
+//
+// Tags: boundary facets on x = 0 are "left" (1) and on x = 1 "right" (2); cells with centroid
+// x < 1/2 are region "inner" (1), the others "outer" (2); points "origin" (node at 0) and "far"
+// (node at (1,1[,1])). All cells are positively oriented. Node valence (cells per node) is computed
+// by valence() directly from the cells, as the serial reference of the halo tests.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "fsi/common/mesh.hpp"
+
+namespace fsi::test {
+
+using common::CellType;
+using common::Mesh;
+
+namespace detail {
+
+inline double signed_volume(const Mesh& mesh, const std::vector<std::int32_t>& v) {
+  const double* a = mesh.node(v[0]);
+  if (v.size() == 3) {
+    const double* b = mesh.node(v[1]);
+    const double* c = mesh.node(v[2]);
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  }
+  double e[3][3];
+  for (int k = 0; k < 3; ++k) {
+    for (int d = 0; d < 3; ++d) {
+      e[k][d] = mesh.node(v[k + 1])[d] - a[d];
+    }
+  }
+  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+         e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+
+/// Add a cell, swapping two vertices when needed so that it is positively oriented.
+inline void add_cell(Mesh& mesh, std::vector<std::int32_t> v) {
+  if (signed_volume(mesh, v) < 0) {
+    std::swap(v[1], v[2]);
+  }
+  mesh.cells.insert(mesh.cells.end(), v.begin(), v.end());
+}
+
+/// Regions from centroids, tagged boundary facets on x = 0 and x = 1, named points.
+inline void add_tags(Mesh& mesh) {
+  const int nv = mesh.dim + 1;
+  mesh.region_tags = {{"inner", 1}, {"outer", 2}};
+  mesh.boundary_tags = {{"left", 1}, {"right", 2}};
+  for (std::int32_t c = 0; c < mesh.num_cells(); ++c) {
+    double centroid_x = 0;
+    for (int j = 0; j < nv; ++j) {
+      centroid_x += mesh.node(mesh.cell(c)[j])[0] / nv;
+    }
+    mesh.cell_region.push_back(centroid_x < 0.5 ? 1 : 2);
+    // A facet lies on x = 0 (or 1) when all its vertices do.
+    for (int opposite = 0; opposite < nv; ++opposite) {
+      std::vector<std::int32_t> facet;
+      for (int j = 0; j < nv; ++j) {
+        if (j != opposite) {
+          facet.push_back(mesh.cell(c)[j]);
+        }
+      }
+      for (const double side : {0.0, 1.0}) {
+        const bool on_side = std::all_of(facet.begin(), facet.end(),
+                                         [&](std::int32_t n) { return mesh.node(n)[0] == side; });
+        if (on_side) {
+          mesh.facets.insert(mesh.facets.end(), facet.begin(), facet.end());
+          mesh.facet_tag.push_back(side == 0.0 ? 1 : 2);
+        }
+      }
+    }
+  }
+  mesh.points = {{"origin", 0}, {"far", mesh.num_nodes() - 1}};
+}
+
+}  // namespace detail
+
+inline Mesh unit_square_tri3(int n) {
+  Mesh mesh;
+  mesh.dim = 2;
+  mesh.cell_type = CellType::tri3;
+  mesh.source = "unit_square_tri3";
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) {
+      mesh.x.push_back(static_cast<double>(i) / n);
+      mesh.x.push_back(static_cast<double>(j) / n);
+    }
+  }
+  const auto id = [n](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      detail::add_cell(mesh, {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      detail::add_cell(mesh, {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
+  detail::add_tags(mesh);
+  return mesh;
+}
+
+inline Mesh unit_cube_tet4(int n) {
+  Mesh mesh;
+  mesh.dim = 3;
+  mesh.cell_type = CellType::tet4;
+  mesh.source = "unit_cube_tet4";
+  for (int k = 0; k <= n; ++k) {
+    for (int j = 0; j <= n; ++j) {
+      for (int i = 0; i <= n; ++i) {
+        mesh.x.insert(mesh.x.end(), {static_cast<double>(i) / n, static_cast<double>(j) / n,
+                                     static_cast<double>(k) / n});
+      }
+    }
+  }
+  const auto id = [n](std::array<int, 3> p) {
+    return static_cast<std::int32_t>((p[2] * (n + 1) + p[1]) * (n + 1) + p[0]);
+  };
+  // Kuhn: one tetrahedron per ordering of the axes, walking from the cube's corner (0,0,0) to
+  // (1,1,1) one axis at a time.
+  std::array<int, 3> axes{0, 1, 2};
+  std::vector<std::array<int, 3>> orderings;
+  do {
+    orderings.push_back(axes);
+  } while (std::next_permutation(axes.begin(), axes.end()));
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        for (const auto& order : orderings) {
+          std::array<int, 3> p{i, j, k};
+          std::vector<std::int32_t> tet{id(p)};
+          for (const int axis : order) {
+            ++p[axis];
+            tet.push_back(id(p));
+          }
+          detail::add_cell(mesh, tet);
+        }
+      }
+    }
+  }
+  detail::add_tags(mesh);
+  return mesh;
+}
+
+/// P2 version of a P1 mesh: one new node at the midpoint of each edge, appended after the vertices.
+inline Mesh to_quadratic(const Mesh& linear) {
+  Mesh mesh = linear;
+  mesh.cell_type = linear.dim == 2 ? CellType::tri6 : CellType::tet10;
+  mesh.cells.clear();
+  mesh.facets.clear();
+  std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> midpoint;
+  const auto mid = [&](std::int32_t a, std::int32_t b) {
+    const auto key = std::minmax(a, b);
+    const auto [it, inserted] = midpoint.try_emplace(key, mesh.num_nodes());
+    if (inserted) {
+      for (int d = 0; d < mesh.dim; ++d) {
+        mesh.x.push_back(0.5 * (linear.node(a)[d] + linear.node(b)[d]));
+      }
+    }
+    return it->second;
+  };
+  // Gmsh edge order: tri6 e01 e12 e20; tet10 e01 e12 e20 e03 e23 e13; line3 e01.
+  const std::vector<std::pair<int, int>> cell_edges =
+      linear.dim == 2
+          ? std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 0}}
+          : std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 0}, {0, 3}, {2, 3}, {1, 3}};
+  const std::vector<std::pair<int, int>> facet_edges =
+      linear.dim == 2 ? std::vector<std::pair<int, int>>{{0, 1}}
+                      : std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 0}};
+  const int nv = linear.dim + 1;
+  for (std::int32_t c = 0; c < linear.num_cells(); ++c) {
+    const std::int32_t* v = linear.cell(c);
+    mesh.cells.insert(mesh.cells.end(), v, v + nv);
+    for (const auto& [a, b] : cell_edges) {
+      mesh.cells.push_back(mid(v[a], v[b]));
+    }
+  }
+  for (std::int32_t f = 0; f < linear.num_facets(); ++f) {
+    const std::int32_t* v = linear.facet(f);
+    mesh.facets.insert(mesh.facets.end(), v, v + linear.dim);
+    for (const auto& [a, b] : facet_edges) {
+      mesh.facets.push_back(mid(v[a], v[b]));
+    }
+  }
+  mesh.source = linear.source + "_p2";
+  return mesh;
+}
+
+/// Number of cells touching each node, counted directly from the cell list.
+inline std::vector<double> valence(const Mesh& mesh) {
+  std::vector<double> count(static_cast<std::size_t>(mesh.num_nodes()), 0.0);
+  for (const std::int32_t n : mesh.cells) {
+    count[n] += 1.0;
+  }
+  return count;
+}
+
+}  // namespace fsi::test
