@@ -43,6 +43,19 @@ namespace fsi::common::config {
 
 namespace detail {
 struct BlockState;
+
+/// What a key declares besides its type: documentation and constraints.
+struct KeySpec {
+  std::string doc;
+  std::string unit;
+  std::optional<double> lower;
+  std::optional<double> upper;
+  bool lower_strict = false;
+  bool upper_strict = false;
+  std::vector<std::string> choices;
+  std::optional<std::size_t> size;
+  bool non_empty = false;
+};
 }  // namespace detail
 
 template <class T>
@@ -131,11 +144,11 @@ class Key {
   Key(Block block, std::string key) : block_(std::move(block)), key_(std::move(key)) {}
 
   Key& doc(std::string text) {
-    doc_ = std::move(text);
+    spec_.doc = std::move(text);
     return *this;
   }
   Key& unit(std::string unit) {
-    unit_ = std::move(unit);
+    spec_.unit = std::move(unit);
     return *this;
   }
   /// Numbers: value > 0.
@@ -144,41 +157,41 @@ class Key {
   Key& non_negative() { return min(0.0); }
   /// Numbers: value >= bound (inclusive).
   Key& min(double bound) {
-    lower_ = bound;
-    lower_strict_ = false;
+    spec_.lower = bound;
+    spec_.lower_strict = false;
     return *this;
   }
   /// Numbers: value <= bound (inclusive).
   Key& max(double bound) {
-    upper_ = bound;
-    upper_strict_ = false;
+    spec_.upper = bound;
+    spec_.upper_strict = false;
     return *this;
   }
   /// Numbers: value > bound (exclusive).
   Key& greater_than(double bound) {
-    lower_ = bound;
-    lower_strict_ = true;
+    spec_.lower = bound;
+    spec_.lower_strict = true;
     return *this;
   }
   /// Numbers: value < bound (exclusive).
   Key& less_than(double bound) {
-    upper_ = bound;
-    upper_strict_ = true;
+    spec_.upper = bound;
+    spec_.upper_strict = true;
     return *this;
   }
   /// Strings (and lists of strings): the value must be one of `choices`.
   Key& one_of(std::vector<std::string> choices) {
-    choices_ = std::move(choices);
+    spec_.choices = std::move(choices);
     return *this;
   }
   /// Lists: exactly n entries.
   Key& size(std::size_t n) {
-    size_ = n;
+    spec_.size = n;
     return *this;
   }
   /// Lists: at least one entry; strings: not empty.
   Key& non_empty() {
-    non_empty_ = true;
+    spec_.non_empty = true;
     return *this;
   }
 
@@ -192,20 +205,7 @@ class Key {
  private:
   Block block_;
   std::string key_;
-  std::string doc_;
-  std::string unit_;
-  std::optional<double> lower_;
-  std::optional<double> upper_;
-  bool lower_strict_ = false;
-  bool upper_strict_ = false;
-  std::vector<std::string> choices_;
-  std::optional<std::size_t> size_;
-  bool non_empty_ = false;
-
-  std::optional<T> read_present();
-  void record(const char* requirement, const std::optional<T>& fallback) const;
-  void validate(const T& value, const std::string& location, const std::string& raw) const;
-  T placeholder() const;
+  detail::KeySpec spec_;
 };
 
 extern template class Key<bool>;

@@ -1,5 +1,6 @@
 #pragma once
-// A progress report for long runs: simulated time, steps/s and the estimated time to the end.
+// A progress report for long runs: simulated time, steps/s and the estimated time to the end
+// (ETA = elapsed wall time x remaining / done simulated time, measured from construction).
 //
 //   Progress progress(comm, {.label = "fluid", .t_start = 0.0, .t_end = cfg.t_end});
 //   for (...) { step(); progress.update(n, t); }
@@ -10,6 +11,7 @@
 // Only rank 0 of `comm` prints. update() is cheap (one clock read) when nothing is due.
 #include <mpi.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -25,6 +27,7 @@ class Progress {
     std::string label = "progress";  ///< line prefix: "[label] "
     double t_start = 0.0;            ///< simulated start time, s
     double t_end = 1.0;              ///< simulated end time, s (> t_start)
+    std::int64_t step_start = 0;     ///< step count at t_start (non-zero on restart)
     double interval_s = 10.0;        ///< plain mode: wall seconds between lines
     double redraw_s = 0.2;           ///< live mode: wall seconds between redraws
     std::optional<bool> live;        ///< force live/plain (default: isatty(stdout))
@@ -45,15 +48,14 @@ class Progress {
 
  private:
   Options options_;
-  bool printing_ = false;
-  bool live_ = false;
-  bool started_ = false;
-  bool bar_open_ = false;
-  double wall_start_s_ = 0.0;
-  std::int64_t step_start_ = 0;
-  double t_first_ = 0.0;
+  bool printing_ = false;      // rank 0 only
+  bool live_ = false;          // redraw in place
+  bool bar_open_ = false;      // a live bar is on screen without its newline
+  double wall_start_s_ = 0.0;  // rates and ETA are measured from construction
   double last_print_s_ = 0.0;
-  double now() const;
+  std::size_t last_width_ = 0;  // live: length of the previous bar, to blank its remnants
+  [[nodiscard]] double now() const;
+  [[nodiscard]] std::string status(std::int64_t step, double t, bool done) const;
   void emit(const std::string& text);
 };
 

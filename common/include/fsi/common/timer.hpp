@@ -8,9 +8,9 @@
 //   log::info("timings:\n", timers.table(comm));              // collective
 //
 // A phase is identified by its path of nested names, so the same name under two parents is two
-// rows. The table has one row per phase (children indented under their parent): calls, total
-// seconds and mean per call (both the maximum over ranks), % of wall time, and the load imbalance
-// max/mean of the total over ranks.
+// rows. The table has one row per phase (children indented under their parent): calls and total
+// seconds (each the maximum over ranks), their ratio (mean per call), % of the wall time, and the
+// load imbalance max/mean of the total over ranks. Phases still running are not counted.
 #include <mpi.h>
 
 #include <chrono>
@@ -29,7 +29,7 @@ struct TimerRow {
   int depth = 0;                 ///< nesting depth (0: top level)
   std::int64_t calls = 0;        ///< maximum over ranks
   double total_s = 0.0;          ///< maximum over ranks
-  double mean_s = 0.0;           ///< total_s / calls of the rank with the maximum total
+  double mean_s = 0.0;           ///< total_s / calls (seconds per call)
   double percent_of_wall = 0.0;  ///< 100 total_s / wall_s
   double imbalance = 1.0;        ///< max over ranks / mean over ranks of total (1: balanced)
 };

@@ -1,0 +1,140 @@
+// The output directory of a run: default location, refusal to overwrite, atomic writes.
+#include "fsi/common/run_directory.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+
+#include "fsi/common/error.hpp"
+
+namespace fsi::common {
+namespace {
+
+std::string utc_now_iso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::array<char, 32> text{};
+  std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text.data();
+}
+
+std::string host_name() {
+  std::array<char, 256> name{};
+  if (gethostname(name.data(), name.size() - 1) != 0)
+    return "unknown";
+  return name.data();
+}
+
+std::string marker_text(const RunDirectory::Options& options, int ranks) {
+  std::error_code ec;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "program" << YAML::Value << options.program;
+  out << YAML::Key << "started" << YAML::Value << utc_now_iso8601();
+  out << YAML::Key << "ranks" << YAML::Value << ranks;
+  out << YAML::Key << "host" << YAML::Value << host_name();
+  out << YAML::Key << "working_directory" << YAML::Value
+      << std::filesystem::current_path(ec).string();
+  out << YAML::Key << "config_file" << YAML::Value << options.config_file.string();
+  out << YAML::Key << "command_line" << YAML::Value << YAML::Flow << options.command_line;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+// Rank 0's part of create(): inspect, create, write the marker. Returns whether a marker was
+// reused.
+bool prepare(const std::filesystem::path& dir, const RunDirectory::Options& options, int ranks) {
+  std::error_code ec;
+  const std::filesystem::path marker = dir / RunDirectory::marker_name(options.program);
+  FSI_CHECK(!std::filesystem::exists(dir, ec) || std::filesystem::is_directory(dir, ec),
+            dir.string() << ": output path exists and is not a directory");
+  const bool earlier_run = std::filesystem::exists(marker, ec);
+  FSI_CHECK(!earlier_run || options.force,
+            dir.string() << ": holds the results of an earlier " << options.program << " run ("
+                         << marker.filename().string()
+                         << "); choose another directory with --output, or pass --force to "
+                            "reuse it (files are then overwritten)");
+  std::filesystem::create_directories(dir, ec);
+  FSI_CHECK(!ec, dir.string() << ": cannot create output directory (" << ec.message() << ")");
+  write_file_atomically(marker, marker_text(options, ranks));
+  return earlier_run;
+}
+
+}  // namespace
+
+std::filesystem::path default_output_directory(const std::filesystem::path& config_file) {
+  std::error_code ec;
+  std::filesystem::path absolute = std::filesystem::absolute(config_file, ec);
+  if (ec)
+    absolute = config_file;
+  std::string scene = absolute.lexically_normal().parent_path().filename().string();
+  if (scene.empty() || scene == "." || scene == "..")
+    scene = "run";
+  return std::filesystem::path("out") / scene;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  FSI_CHECK(file != nullptr, temporary.string()
+                                 << ": cannot write (" << std::strerror(errno) << ")");
+  const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
+  // fsync before rename: after a crash the file is either the old one or the complete new one.
+  const bool flushed = std::fflush(file) == 0 && fsync(fileno(file)) == 0;
+  const int saved_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!(written && flushed && closed)) {
+    std::remove(temporary.c_str());
+    FSI_FAIL(temporary.string() << ": cannot write (" << std::strerror(saved_errno) << ")");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  FSI_CHECK(!ec, path.string() << ": cannot replace with " << temporary.filename().string() << " ("
+                               << ec.message() << ")");
+}
+
+std::string RunDirectory::marker_name(std::string_view program) {
+  return std::string(program) + ".run.yaml";
+}
+
+RunDirectory RunDirectory::create(MPI_Comm comm, const std::filesystem::path& dir,
+                                  const Options& options) {
+  FSI_ASSERT(!options.program.empty(), "RunDirectory::create needs the program name");
+  int rank = 0;
+  int ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+
+  // Rank 0 decides; every rank learns the outcome, so that all throw the same Error or none does.
+  int outcome = 0;  // 0: created, 1: reused (--force), 2: refused (message holds why)
+  std::string message;
+  if (rank == 0) {
+    try {
+      outcome = prepare(dir, options, ranks) ? 1 : 0;
+    } catch (const Error& e) {
+      outcome = 2;
+      message = e.what();
+    }
+  }
+  MPI_Bcast(&outcome, 1, MPI_INT, 0, comm);
+  int length = static_cast<int>(message.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  message.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(message.data(), length, MPI_CHAR, 0, comm);
+  if (outcome == 2)
+    throw Error(message);
+  return RunDirectory(dir, outcome == 1);
+}
+
+void RunDirectory::write_file(std::string_view name, std::string_view content) const {
+  write_file_atomically(path_ / std::string(name), content);
+}
+
+}  // namespace fsi::common
