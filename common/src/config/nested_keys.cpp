@@ -112,7 +112,8 @@ std::vector<Block> ListKey::make(const char* requirement, bool allow_absent) {
     raise(session.where(path, detail::value_mark(parent, key_, value)) + ": " + path +
           " must be a list of mappings (got " + detail::describe_node(value) + ")");
   }
-  const std::size_t count = value.IsSequence() ? value.size() : 0;
+  // yaml-cpp throws on any query but IsDefined() of an undefined node.
+  const std::size_t count = value.IsDefined() && value.IsSequence() ? value.size() : 0;
   if (non_empty_ && count == 0) {
     const std::string location = value.IsDefined()
                                      ? session.where(path, detail::value_mark(parent, key_, value))

@@ -41,7 +41,12 @@ std::optional<std::string> closest_match(std::string_view word,
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (const std::string& candidate : candidates) {
-    const std::size_t distance = edit_distance(needle, lowercase(candidate));
+    const std::string hay = lowercase(candidate);
+    // A word of three or more characters that begins the candidate is an abbreviation of it
+    // ("warn" -> "warning"): as close as one typo.
+    const bool abbreviation = needle.size() >= 3 && hay.size() > needle.size() &&
+                              hay.compare(0, needle.size(), needle) == 0;
+    const std::size_t distance = abbreviation ? 1 : edit_distance(needle, hay);
     if (distance > threshold || distance >= needle.size()) {
       continue;
     }

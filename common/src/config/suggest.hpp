@@ -13,7 +13,8 @@ namespace fsi::common::config::detail {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// The candidate closest to `word` (compared case-insensitively) if it is close enough to be a
-/// plausible typo: distance <= 1 + |word|/4 and below |word|. Ties go to the first candidate.
+/// plausible typo: distance <= 1 + |word|/4 and below |word|, or `word` (3+ characters) begins the
+/// candidate. Ties go to the first candidate.
 std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 
