@@ -22,9 +22,14 @@ inline std::filesystem::path data_dir() {
   return env_path("FSI_SOURCE_DIR") / "tests/mesh/data";
 }
 
+/// Where one test writes, under the build tree (not created).
+inline std::filesystem::path output_path(const std::string& name) {
+  return env_path("FSI_BINARY_DIR") / "tests/mesh_output" / name;
+}
+
 /// A fresh, empty output directory for one test under the build tree.
 inline std::filesystem::path output_dir(const std::string& name) {
-  const auto dir = env_path("FSI_BINARY_DIR") / "tests/mesh_output" / name;
+  const auto dir = output_path(name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -36,6 +36,7 @@ GmshSession& session() {
   static GmshSession* s = [] {
     gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
     gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.AbortOnError", 0);  // see gmsh_step
     std::atexit([] { gmsh::finalize(); });
     auto* created = new GmshSession;  // lives until exit, after gmsh::finalize
     for (const char* name : restored_options) {
@@ -51,6 +52,7 @@ GmshSession& session() {
 void reset_options(const GmshSession& s, int verbosity) {
   for (const auto& [name, value] : s.defaults) gmsh::option::setNumber(name, value);
   gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::option::setNumber("General.AbortOnError", 0);
   gmsh::option::setNumber("General.Verbosity", verbosity);
   // Determinism: fixed seed, one thread, the default 2D (Frontal-Delaunay) and 3D (Delaunay)
   // algorithms unless the .geo chooses others.
@@ -84,23 +86,37 @@ std::string declared_parameters() {
   return out.empty() ? "none" : out;
 }
 
-std::string last_gmsh_error() {
-  std::string error;
-  gmsh::logger::getLastError(error);
-  return error.empty() ? "no message" : error;
+// The first error Gmsh logged since the logger was (re)started, or "" when there is none.
+std::string first_logged_error() {
+  std::vector<std::string> messages;
+  gmsh::logger::get(messages);
+  for (const std::string& m : messages) {
+    if (m.rfind("Error: ", 0) == 0)
+      return m.substr(7);
+    if (m.rfind("Error", 0) == 0)
+      return m;
+  }
+  return "";
 }
 
-// Run one libgmsh step; Gmsh 4.8 throws non-std values on errors, reported here with its last
-// logged error.
+// Run one libgmsh step and refuse its result if Gmsh logged an error. Gmsh runs with
+// General.AbortOnError = 0: with the default (throw), an error thrown out of the .geo parser
+// leaves the parser broken for every later file of the process (seen with Gmsh 4.8.4: the next
+// valid .geo opens as an empty model).
 template <class Step>
 void gmsh_step(const GmshMeshingOptions& opts, const char* what, Step&& step) {
+  gmsh::logger::stop();
+  gmsh::logger::start();  // clears the messages of the previous step
+  std::string error;
   try {
     step();
-  } catch (const Error&) {
-    throw;
   } catch (...) {
-    FSI_FAIL(opts.geo.string() << ": Gmsh failed while " << what << ": " << last_gmsh_error());
+    error = "exception from libgmsh";
   }
+  const std::string logged = first_logged_error();
+  if (!logged.empty())
+    error = logged;
+  FSI_CHECK(error.empty(), opts.geo.string() << ": Gmsh failed while " << what << ": " << error);
 }
 
 void check_parameters(const GmshMeshingOptions& opts) {

@@ -12,4 +12,4 @@ Physical Surface("ymax") = {4};
 Physical Surface("zmin") = {5};
 Physical Surface("zmax") = {6};
 Physical Volume("solid") = {1};
-Physical Point("origin") = {1};
+Physical Point("origin") = Point In BoundingBox{-1e-6, -1e-6, -1e-6, 1e-6, 1e-6, 1e-6};
