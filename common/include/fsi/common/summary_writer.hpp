@@ -9,8 +9,8 @@
 //   "summary.yaml");
 //
 // Keys keep the order of their first set(); setting a key again replaces its value in place.
-// Doubles always read back as floats in YAML (1 is written "1.0", infinities ".inf"/"-.inf", NaN
-// ".nan").
+// Doubles always read back as floats, in YAML 1.1 (PyYAML) and 1.2 readers alike: 1 is written
+// "1.0", 1e+20 "1.0e+20", infinities ".inf"/"-.inf", NaN ".nan".
 #include <mpi.h>
 
 #include <cstdint>

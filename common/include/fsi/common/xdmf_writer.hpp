@@ -5,7 +5,8 @@
 // light XML index that ParaView opens). HDF5 layout:
 //   /mesh/geometry      N x 3 float64, global node order (2D meshes padded with z = 0)
 //   /mesh/topology      C x npc int64 global node ids, global cell order, XDMF node order
-//   /mesh/cell_region   C int32 physical-group id of each cell (shown as cell field "region")
+//   /mesh/cell_region   C x 1 int64 physical-group id of each cell (cell field "cell_region" in
+//                       every step; written when the mesh has regions)
 //   /steps/<k>/<name>   step k (000000, 000001, ...): N x c (node field) or C x c (cell field)
 // Each owned node and owned cell is written by its owner (values are first moved to contiguous
 // balanced blocks so that each rank writes one hyperslab).
@@ -75,7 +76,8 @@ class XdmfWriter {
   void begin_step(double time);
   /// @brief Write a nodal field: values holds components values per local node (owned and ghosts;
   /// ghosts are not written). Throws fsi::common::Error on every rank when the size or component
-  /// count is wrong, the name is empty, repeated in this step or not XML/HDF5-safe, or any owned
+  /// count is wrong, the name is empty, repeated in this step, "cell_region" or not a plain name
+  /// (letters, digits, '_', '-', '.'), or any owned
   /// value is NaN/Inf (naming the field, the global node, its coordinates and the step).
   void write_node_field(std::string_view name, std::span<const double> values, int components);
   /// @brief Write a cell field: components values per local cell (only the written cells are
@@ -118,6 +120,8 @@ class XdmfWriter {
   std::vector<double> owned_x_;  ///< owned node coordinates (for error messages)
   std::unique_ptr<BlockRedistribution> node_blocks_, cell_blocks_;
   hid_t file_ = -1;
+  bool has_regions_ = false;  ///< the mesh has cell_region on every rank: written as "cell_region"
+  int uncaught_at_construction_ = 0;  ///< to tell, in the destructor, whether we are unwinding
   bool step_open_ = false;
   Step current_;
   std::vector<std::string> current_names_;
