@@ -80,9 +80,10 @@ class FluidCoupling {
 
   /// @brief Spread the solid forces to the fluid nodes: f_b = sum_A N_b(x_A) f_A (eqs. 51-52).
   ///
-  /// force has dim entries per local node. The spread force is added to the owned entries after
-  /// a reverse halo sum, so that sum over owned nodes of force equals the total solid force (to
-  /// round-off). Ghost entries are set to zero. Call after receive() returned true.
+  /// force has dim entries per local node and is overwritten: after a reverse halo sum the owned
+  /// entries hold the complete nodal force and the ghost entries zero, so the sum of force over
+  /// the owned nodes of all ranks equals the total solid force to round-off. Call after receive()
+  /// returned true.
   /// @note Collective over participant.comm() (the halo sum).
   void spread(std::span<double> force);
 

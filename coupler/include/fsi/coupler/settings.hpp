@@ -20,11 +20,13 @@ const char* side_name(Side side);
 /// @brief How the two programs find each other (DESIGN.md, "Processes and data flow").
 enum class TransportKind {
   mpmd,      ///< one job: `mpirun -np Nf fluid ... : -np Ns solid ...`, split by MPI_APPNUM
+  split,     ///< one job and one executable running both sides (tests, single-binary launchers):
+             ///< MPI_COMM_WORLD is split by Side, then joined as for mpmd
   mpi_port,  ///< two jobs joined by MPI_Open_port / MPI_Comm_accept / MPI_Comm_connect
   socket,    ///< TCP, one connection per (fluid rank, solid rank) pair; the solid needs no MPI
 };
 
-/// @brief "mpmd", "mpi-port" or "socket" (the spelling used in configs).
+/// @brief "mpmd", "split", "mpi-port" or "socket" (the spelling used in configs).
 const char* transport_kind_name(TransportKind kind);
 
 /// @brief Parse a transport name as spelled by transport_kind_name(); throws fsi::common::Error

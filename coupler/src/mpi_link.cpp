@@ -1,0 +1,151 @@
+// Link over an MPI intercommunicator (mpi_link.hpp).
+#include "mpi_link.hpp"
+
+#include <limits>
+
+#include "deadline.hpp"
+#include "fsi/common/error.hpp"
+#include "protocol.hpp"
+
+namespace fsi::coupler::detail {
+namespace {
+
+int rank_in(MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  return rank;
+}
+
+}  // namespace
+
+MpiLink::MpiLink(MPI_Comm intercomm, Side local_side)
+    : Link(local_side, rank_in(intercomm)), intercomm_(intercomm) {
+  MPI_Comm_remote_size(intercomm_, &remote_size_);
+  // Errors on the coupler's own communicator come back as codes (checked below), so that a broken
+  // partner gives our message rather than Open MPI's abort.
+  MPI_Comm_set_errhandler(intercomm_, MPI_ERRORS_RETURN);
+}
+
+MpiLink::~MpiLink() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (finalized)
+    return;
+  if (finished() && try_flush(5.0)) {
+    // Both sides said BYE: disconnect properly (needed before MPI_Finalize for port-connected
+    // jobs).
+    MPI_Comm_disconnect(&intercomm_);
+    return;
+  }
+  // Error path: never wait for a partner that may be gone.
+  for (auto& s : sends_) MPI_Request_free(&s.request);
+  MPI_Comm_free(&intercomm_);
+}
+
+void MpiLink::reap_completed_sends() {
+  for (auto it = sends_.begin(); it != sends_.end();) {
+    int done = 0;
+    MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+    it = done ? sends_.erase(it) : std::next(it);
+  }
+}
+
+void MpiLink::send(int dest, int tag, Bytes payload) {
+  FSI_ASSERT(dest >= 0 && dest < remote_size_, "partner rank " << dest);
+  FSI_CHECK(payload.size() <= static_cast<std::size_t>(std::numeric_limits<int>::max()),
+            "coupling message " << tag_name(tag) << " of " << payload.size()
+                                << " bytes exceeds MPI's 2^31-1 byte count");
+  reap_completed_sends();
+  auto& s = sends_.emplace_back();
+  s.payload = std::move(payload);
+  const int rc = MPI_Isend(s.payload.data(), static_cast<int>(s.payload.size()), MPI_BYTE, dest,
+                           tag, intercomm_, &s.request);
+  FSI_CHECK(rc == MPI_SUCCESS, "MPI_Isend of " << tag_name(tag) << " to "
+                                               << side_name(remote_side()) << " rank " << dest
+                                               << " failed (MPI error " << rc << ")");
+}
+
+Message MpiLink::receive_matched(MPI_Message& handle, const MPI_Status& status) {
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  Message m;
+  m.source = status.MPI_SOURCE;
+  m.tag = status.MPI_TAG;
+  m.payload.resize(static_cast<std::size_t>(count));
+  const int rc = MPI_Mrecv(m.payload.data(), count, MPI_BYTE, &handle, MPI_STATUS_IGNORE);
+  FSI_CHECK(rc == MPI_SUCCESS, "MPI_Mrecv from " << side_name(remote_side()) << " rank " << m.source
+                                                 << " failed (MPI error " << rc << ")");
+  return m;
+}
+
+std::vector<Message> MpiLink::receive(std::span<const int> sources, double timeout,
+                                      const std::string& what) {
+  std::vector<Message> result(sources.size());
+  std::vector<bool> have(sources.size(), false);
+  std::size_t missing = sources.size();
+  const Deadline deadline(timeout);
+  Backoff backoff;
+  while (missing > 0) {
+    // An ABORT from any partner rank ends the wait, also from a rank we are not waiting for.
+    int flag = 0;
+    MPI_Message handle;
+    MPI_Status status;
+    MPI_Improbe(MPI_ANY_SOURCE, tag_abort, intercomm_, &flag, &handle, &status);
+    if (flag) {
+      const Message m = receive_matched(handle, status);
+      throw_partner_abort(m.source, m.payload);
+    }
+    bool progressed = false;
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      if (have[i])
+        continue;
+      const int rc = MPI_Improbe(sources[i], MPI_ANY_TAG, intercomm_, &flag, &handle, &status);
+      FSI_CHECK(rc == MPI_SUCCESS, "MPI_Improbe on the coupling link failed (MPI error "
+                                       << rc << "): the " << side_name(remote_side())
+                                       << " program has probably gone");
+      if (!flag)
+        continue;
+      result[i] = receive_matched(handle, status);
+      if (result[i].tag == tag_abort)
+        throw_partner_abort(result[i].source, result[i].payload);
+      have[i] = true;
+      --missing;
+      progressed = true;
+    }
+    if (missing == 0)
+      break;
+    if (deadline.expired()) {
+      std::vector<int> late;
+      for (std::size_t i = 0; i < sources.size(); ++i) {
+        if (!have[i])
+          late.push_back(sources[i]);
+      }
+      throw_timeout(late, timeout, what);
+    }
+    if (!progressed)
+      backoff.pause();
+  }
+  return result;
+}
+
+void MpiLink::flush(double timeout) {
+  FSI_CHECK(try_flush(timeout), "timed out after " << timeout << " s sending " << sends_.size()
+                                                   << " coupling message(s) to the "
+                                                   << side_name(remote_side())
+                                                   << " program: it does not receive them");
+}
+
+bool MpiLink::try_flush(double timeout) noexcept {
+  const Deadline deadline(timeout);
+  Backoff backoff;
+  for (;;) {
+    reap_completed_sends();
+    if (sends_.empty())
+      return true;
+    if (deadline.expired())
+      return false;
+    backoff.pause();
+  }
+}
+
+}  // namespace fsi::coupler::detail

@@ -1,0 +1,40 @@
+#pragma once
+// Link over an MPI intercommunicator (built by MPI_Intercomm_create for mpmd/split, or by
+// MPI_Comm_accept/MPI_Comm_connect for mpi_port). The intercommunicator is the coupler's own, so
+// its tags never meet the programs' traffic. Receives probe (MPI_Improbe) with a deadline instead
+// of blocking, so a silent partner becomes a timeout error.
+#include <mpi.h>
+
+#include <list>
+
+#include "link.hpp"
+
+namespace fsi::coupler::detail {
+
+class MpiLink final : public Link {
+ public:
+  /// Takes ownership of intercomm.
+  MpiLink(MPI_Comm intercomm, Side local_side);
+  ~MpiLink() override;
+
+  int remote_size() const override { return remote_size_; }
+  void send(int dest, int tag, Bytes payload) override;
+  std::vector<Message> receive(std::span<const int> sources, double timeout,
+                               const std::string& what) override;
+  void flush(double timeout) override;
+  bool try_flush(double timeout) noexcept override;
+
+ private:
+  struct PendingSend {
+    MPI_Request request = MPI_REQUEST_NULL;
+    Bytes payload;
+  };
+  void reap_completed_sends();
+  Message receive_matched(MPI_Message& handle, const MPI_Status& status);
+
+  MPI_Comm intercomm_;
+  int remote_size_ = 0;
+  std::list<PendingSend> sends_;  // std::list: the buffers must not move while in flight
+};
+
+}  // namespace fsi::coupler::detail
