@@ -90,6 +90,29 @@ TEST(GmshReader, ReadsCellsFacetsPointsAndTags) {
   EXPECT_NO_THROW(check_cell_orientation(m));
 }
 
+TEST(GmshReader, SparseNodeTagsGiveTheSameMesh) {
+  // Tag 10 -> 1000000: the tag range is far above the node count, so the reader's sorted-list
+  // index is used instead of its flat table; the renumbering must not change.
+  std::string text =
+      replaced(square_msh, "3 5 1 10\n0 7 0 1\n10\n", "3 5 1 1000000\n0 7 0 1\n1000000\n");
+  text = replaced(text, "1 10\n1 1 1 1", "1 1000000\n1 1 1 1");
+  text = replaced(text, "3 1 2 10\n4 1 10 4", "3 1 2 1000000\n4 1 1000000 4");
+  const Mesh sparse = parse_gmsh(text, "sparse.msh");
+  const Mesh dense = parse_gmsh(square_msh, "square.msh");
+  EXPECT_EQ(sparse.x, dense.x);
+  EXPECT_EQ(sparse.cells, dense.cells);
+  EXPECT_EQ(sparse.points, dense.points);
+}
+
+TEST(GmshReader, DuplicateNodeTagIsRefused) {
+  expect_error([&] { parse_gmsh(replaced(square_msh, "1\n4\n3\n", "1\n4\n4\n"), "dup.msh"); },
+               {"dup.msh", "node tag 4 is defined twice"});
+  // The same through the sparse index.
+  std::string text = replaced(square_msh, "1\n4\n3\n", "1\n4\n4\n");
+  text = replaced(text, "3 5 1 10\n0 7 0 1\n10\n", "3 5 1 1000000\n0 7 0 1\n1000000\n");
+  expect_error([&] { parse_gmsh(text, "dup.msh"); }, {"node tag 4 is defined twice"});
+}
+
 TEST(GmshReader, UnnamedGroupsAreNamedByNumberAndUngroupedCellsAreRegionZero) {
   std::string text = replaced(square_msh, "3\n1 1 \"bottom\"\n2 2 \"fluid\"\n", "1\n");
   text = replaced(text, "1 0 0 0 1 1 0 1 2 0", "1 0 0 0 1 1 0 0 0");  // surface in no group

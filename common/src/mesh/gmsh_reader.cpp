@@ -12,6 +12,7 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
 #include "msh_contents.hpp"
+#include "msh_node_index.hpp"
 
 namespace fsi::common {
 namespace {
@@ -184,22 +185,9 @@ void keep_points(const MshContents& in, Kept& kept) {
   }
 }
 
-// Gmsh tag -> index into the file's node arrays, sorted by tag.
-using TagIndex = std::vector<std::pair<std::uint64_t, std::size_t>>;
-
-TagIndex index_node_tags(const MshContents& in) {
-  TagIndex index(in.node_tags.size());
-  for (std::size_t i = 0; i < index.size(); ++i) index[i] = {in.node_tags[i], i};
-  std::sort(index.begin(), index.end());
-  for (std::size_t i = 1; i < index.size(); ++i) {
-    FSI_CHECK(index[i].first != index[i - 1].first,
-              in.source << ": node tag " << index[i].first << " is defined twice in $Nodes");
-  }
-  return index;
-}
-
 // Check that every node of a kept block exists, naming the block when one does not.
-void check_nodes_defined(const MshContents& in, const CellChoice& choice, const TagIndex& index) {
+void check_nodes_defined(const MshContents& in, const CellChoice& choice,
+                         const msh::NodeTagIndex& index) {
   for (const ElementBlock& b : in.element_blocks) {
     const bool kept_kind =
         b.entity_dim == choice.dim ||
@@ -208,46 +196,49 @@ void check_nodes_defined(const MshContents& in, const CellChoice& choice, const 
     if (!kept_kind)
       continue;
     for (std::uint64_t tag : b.nodes) {
-      const auto it =
-          std::lower_bound(index.begin(), index.end(), std::make_pair(tag, std::size_t{0}));
-      FSI_CHECK(it != index.end() && it->first == tag,
-                b.where << ": an element of " << entity_kind(b.entity_dim) << " " << b.entity_tag
-                        << " uses node tag " << tag << ", which $Nodes does not define");
+      FSI_CHECK(index.find(tag) >= 0, b.where << ": an element of " << entity_kind(b.entity_dim)
+                                              << " " << b.entity_tag << " uses node tag " << tag
+                                              << ", which $Nodes does not define");
     }
   }
 }
 
-// Sorted unique Gmsh tags of the nodes the kept elements use: position = new node index.
-std::vector<std::uint64_t> used_node_tags(const Kept& kept) {
-  std::vector<std::uint64_t> used(kept.cells);
-  used.insert(used.end(), kept.facets.begin(), kept.facets.end());
-  for (const auto& [name, tag] : kept.points) used.push_back(tag);
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  return used;
+// New index of each node read from the file (-1: unused, dropped): the used nodes, numbered
+// 0..n-1 in increasing Gmsh tag.
+std::vector<std::int32_t> number_used_nodes(const MshContents& in, const Kept& kept,
+                                            const msh::NodeTagIndex& index) {
+  std::vector<std::int32_t> new_of_read(in.node_tags.size(), -1);
+  auto mark = [&](std::uint64_t tag) { new_of_read[index.find(tag)] = 0; };
+  std::for_each(kept.cells.begin(), kept.cells.end(), mark);
+  std::for_each(kept.facets.begin(), kept.facets.end(), mark);
+  for (const auto& [name, tag] : kept.points) mark(tag);
+  std::int32_t next = 0;
+  index.for_each_in_tag_order([&](std::size_t position) {
+    if (new_of_read[position] == 0)
+      new_of_read[position] = next++;
+  });
+  return new_of_read;
 }
 
-std::int32_t new_index(const std::vector<std::uint64_t>& used, std::uint64_t tag) {
-  return static_cast<std::int32_t>(std::lower_bound(used.begin(), used.end(), tag) - used.begin());
-}
-
-std::vector<std::int32_t> renumber(const std::vector<std::uint64_t>& used,
-                                   const std::vector<std::uint64_t>& tags) {
+std::vector<std::int32_t> renumber(const std::vector<std::uint64_t>& tags,
+                                   const msh::NodeTagIndex& index,
+                                   const std::vector<std::int32_t>& new_of_read) {
   std::vector<std::int32_t> out(tags.size());
   std::transform(tags.begin(), tags.end(), out.begin(),
-                 [&](std::uint64_t t) { return new_index(used, t); });
+                 [&](std::uint64_t t) { return new_of_read[index.find(t)]; });
   return out;
 }
 
-void copy_coordinates(const MshContents& in, const TagIndex& index,
-                      const std::vector<std::uint64_t>& used, Mesh& mesh) {
-  mesh.x.resize(used.size() * mesh.dim);
+void copy_coordinates(const MshContents& in, const std::vector<std::int32_t>& new_of_read,
+                      Mesh& mesh) {
+  const std::int32_t n = *std::max_element(new_of_read.begin(), new_of_read.end()) + 1;
+  mesh.x.resize(static_cast<std::size_t>(n) * mesh.dim);
   double extent = 0, max_abs_z = 0;
-  auto it = index.begin();
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    while (it->first != used[i]) ++it;  // both sorted; every used tag is defined (checked)
-    const double* xyz = in.node_xyz.data() + 3 * it->second;
-    for (int k = 0; k < mesh.dim; ++k) mesh.x[i * mesh.dim + k] = xyz[k];
+  for (std::size_t r = 0; r < new_of_read.size(); ++r) {
+    if (new_of_read[r] < 0)
+      continue;
+    const double* xyz = in.node_xyz.data() + 3 * r;
+    for (int k = 0; k < mesh.dim; ++k) mesh.x[new_of_read[r] * mesh.dim + k] = xyz[k];
     extent = std::max({extent, std::abs(xyz[0]), std::abs(xyz[1]), std::abs(xyz[2])});
     max_abs_z = std::max(max_abs_z, std::abs(xyz[2]));
   }
@@ -317,20 +308,20 @@ Mesh build_mesh(const MshContents& in) {
   keep_cells(in, choice, kept);
   keep_facets(in, choice, kept);
   keep_points(in, kept);
-  const TagIndex index = index_node_tags(in);
+  const msh::NodeTagIndex index(in.node_tags, in.source);
   check_nodes_defined(in, choice, index);
-  const std::vector<std::uint64_t> used = used_node_tags(kept);
+  const std::vector<std::int32_t> new_of_read = number_used_nodes(in, kept, index);
 
   Mesh mesh;
   mesh.source = in.source;
   mesh.dim = choice.dim;
   mesh.cell_type = choice.cell_type;
-  copy_coordinates(in, index, used, mesh);
-  mesh.cells = renumber(used, kept.cells);
+  copy_coordinates(in, new_of_read, mesh);
+  mesh.cells = renumber(kept.cells, index, new_of_read);
   mesh.cell_region = std::move(kept.cell_region);
-  mesh.facets = renumber(used, kept.facets);
+  mesh.facets = renumber(kept.facets, index, new_of_read);
   mesh.facet_tag = std::move(kept.facet_tag);
-  for (const auto& [name, tag] : kept.points) mesh.points[name] = new_index(used, tag);
+  for (const auto& [name, tag] : kept.points) mesh.points[name] = new_of_read[index.find(tag)];
   mesh.region_tags = groups_of_dimension(in, choice.dim);
   mesh.boundary_tags = groups_of_dimension(in, choice.dim - 1);
   orient_blocks(kept.cell_block_start, mesh);
