@@ -66,6 +66,32 @@ bool prepare(const std::filesystem::path& dir, const RunDirectory::Options& opti
   return earlier_run;
 }
 
+// Run `work` on rank 0 and broadcast its outcome: a thrown Error is rethrown on every rank, so that
+// no rank is left waiting in a later collective. Returns work()'s int result on every rank.
+template <class Work>
+int on_root_for_all(MPI_Comm comm, Work&& work) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  int outcome[2] = {0, 0};  // {failed, result}
+  std::string message;
+  if (rank == 0) {
+    try {
+      outcome[1] = work();
+    } catch (const Error& e) {
+      outcome[0] = 1;
+      message = e.what();
+    }
+  }
+  MPI_Bcast(outcome, 2, MPI_INT, 0, comm);
+  if (outcome[0] == 0)
+    return outcome[1];
+  int length = static_cast<int>(message.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  message.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(message.data(), length, MPI_CHAR, 0, comm);
+  throw Error(message);
+}
+
 }  // namespace
 
 std::filesystem::path default_output_directory(const std::filesystem::path& config_file) {
@@ -107,34 +133,22 @@ std::string RunDirectory::marker_name(std::string_view program) {
 RunDirectory RunDirectory::create(MPI_Comm comm, const std::filesystem::path& dir,
                                   const Options& options) {
   FSI_ASSERT(!options.program.empty(), "RunDirectory::create needs the program name");
-  int rank = 0;
   int ranks = 1;
-  MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-
-  // Rank 0 decides; every rank learns the outcome, so that all throw the same Error or none does.
-  int outcome = 0;  // 0: created, 1: reused (--force), 2: refused (message holds why)
-  std::string message;
-  if (rank == 0) {
-    try {
-      outcome = prepare(dir, options, ranks) ? 1 : 0;
-    } catch (const Error& e) {
-      outcome = 2;
-      message = e.what();
-    }
-  }
-  MPI_Bcast(&outcome, 1, MPI_INT, 0, comm);
-  int length = static_cast<int>(message.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
-  message.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(message.data(), length, MPI_CHAR, 0, comm);
-  if (outcome == 2)
-    throw Error(message);
-  return RunDirectory(dir, outcome == 1);
+  const bool reused = on_root_for_all(comm, [&] { return prepare(dir, options, ranks) ? 1 : 0; });
+  return RunDirectory(dir, reused);
 }
 
 void RunDirectory::write_file(std::string_view name, std::string_view content) const {
   write_file_atomically(path_ / std::string(name), content);
+}
+
+void RunDirectory::write_file_on_root(MPI_Comm comm, std::string_view name,
+                                      std::string_view content) const {
+  on_root_for_all(comm, [&] {
+    write_file(name, content);
+    return 0;
+  });
 }
 
 }  // namespace fsi::common

@@ -24,15 +24,15 @@ namespace fsi::common {
 class Progress {
  public:
   struct Options {
-    std::string label = "progress";  ///< line prefix: "[label] "
-    double t_start = 0.0;            ///< simulated start time, s
-    double t_end = 1.0;              ///< simulated end time, s (> t_start)
-    std::int64_t step_start = 0;     ///< step count at t_start (non-zero on restart)
-    double interval_s = 10.0;        ///< plain mode: wall seconds between lines
-    double redraw_s = 0.2;           ///< live mode: wall seconds between redraws
-    std::optional<bool> live;        ///< force live/plain (default: isatty(stdout))
-    std::ostream* out = nullptr;     ///< default std::cout
-    std::function<double()> clock;   ///< wall seconds, monotonic (default steady_clock)
+    std::string label = "progress";   ///< line prefix: "[label] "
+    double t_start = 0.0;             ///< simulated start time, s
+    double t_end = 1.0;               ///< simulated end time, s (> t_start)
+    std::int64_t step_start = 0;      ///< step count at t_start (non-zero on restart)
+    double interval_s = 10.0;         ///< plain mode: wall seconds between lines
+    double redraw_s = 0.2;            ///< live mode: wall seconds between redraws
+    std::optional<bool> live{};       ///< force live/plain (default: isatty(stdout))
+    std::ostream* out = nullptr;      ///< default std::cout
+    std::function<double()> clock{};  ///< wall seconds, monotonic (default steady_clock)
   };
 
   /// @brief Not collective: only queries the rank.

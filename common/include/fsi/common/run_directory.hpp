@@ -4,7 +4,7 @@
 //   const auto dir = cli.output_dir.value_or(default_output_directory(cli.config_file));
 //   RunDirectory run = RunDirectory::create(comm, dir, {.program = "fluid", .force = cli.force,
 //                                                      .config_file = cli.config_file});
-//   if (rank == 0) run.write_file("config.resolved.yaml", doc.resolved_yaml());
+//   run.write_file_on_root(comm, "config.resolved.yaml", doc.resolved_yaml());   // collective
 //
 // Each run leaves a marker `<program>.run.yaml` (program, start time, ranks, config file, command
 // line). A directory holding that marker is an earlier run of the same program: it is refused
@@ -34,10 +34,10 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 class RunDirectory {
  public:
   struct Options {
-    std::string program;                    ///< "fluid", "solid": names the marker file
-    bool force = false;                     ///< reuse a directory holding an earlier run's marker
-    std::filesystem::path config_file;      ///< recorded in the marker
-    std::vector<std::string> command_line;  ///< recorded in the marker (argv)
+    std::string program;                      ///< "fluid", "solid": names the marker file
+    bool force = false;                       ///< reuse a directory holding an earlier run's marker
+    std::filesystem::path config_file{};      ///< recorded in the marker
+    std::vector<std::string> command_line{};  ///< recorded in the marker (argv)
   };
 
   /// @brief Create `dir` (with parents) and write the marker, or refuse (Error on every rank).
@@ -53,6 +53,10 @@ class RunDirectory {
 
   /// @brief write_file_atomically(path()/name, content). Not collective: the caller picks the rank.
   void write_file(std::string_view name, std::string_view content) const;
+
+  /// @brief Rank 0 writes path()/name atomically; a failure throws the same Error on every rank.
+  /// @note Collective over `comm` (`content` matters on rank 0 only).
+  void write_file_on_root(MPI_Comm comm, std::string_view name, std::string_view content) const;
 
  private:
   RunDirectory(std::filesystem::path path, bool reused) : path_(std::move(path)), reused_(reused) {}
