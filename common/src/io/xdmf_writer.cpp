@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <sstream>
+#include <type_traits>
 
 #include "fsi/common/atomic_file.hpp"
 #include "fsi/common/distributed_mesh.hpp"
@@ -14,6 +15,8 @@
 
 namespace fsi::common {
 namespace {
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "XdmfWriter stores the HDF5 file id as int64");
 
 /// Geometry, vectors and tensors are padded to 3D for ParaView.
 constexpr int kPaddedDim = 3;

@@ -28,7 +28,6 @@
 //   out.end_step();                               // flush .h5, rewrite .xdmf
 //
 // Every member function is collective over the communicator.
-#include <hdf5.h>
 #include <mpi.h>
 
 #include <cstdint>
@@ -119,7 +118,7 @@ class XdmfWriter {
   std::vector<std::int64_t> owned_global_node_, owned_global_cell_;
   std::vector<double> owned_x_;  ///< owned node coordinates (for error messages)
   std::unique_ptr<BlockRedistribution> node_blocks_, cell_blocks_;
-  hid_t file_ = -1;
+  std::int64_t file_ = -1;    ///< the HDF5 file id (hid_t, kept out of this header)
   bool has_regions_ = false;  ///< the mesh has cell_region on every rank: written as "cell_region"
   int uncaught_at_construction_ = 0;  ///< to tell, in the destructor, whether we are unwinding
   bool step_open_ = false;
