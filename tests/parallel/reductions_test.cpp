@@ -31,6 +31,11 @@ TEST(Reductions, Scalars) {
   EXPECT_EQ(common::global_min(comm, -1.0 * rank()), -(size() - 1.0));
   EXPECT_EQ(common::global_max(comm, std::int64_t{rank()}), size() - 1);
   EXPECT_EQ(common::global_min(comm, std::int64_t{rank()} + 3), 3);
+  // 32-bit counts: sums widen to 64 bits (no overflow), max/min keep the type.
+  const std::int64_t big_sum = common::global_sum(comm, std::int32_t{2'000'000'000});
+  EXPECT_EQ(big_sum, std::int64_t{2'000'000'000} * size());
+  EXPECT_EQ(common::global_max(comm, rank()), size() - 1);
+  EXPECT_EQ(common::global_min(comm, rank()), 0);
 }
 
 TEST(Reductions, SmallArraysInPlace) {

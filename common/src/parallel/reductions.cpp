@@ -40,6 +40,15 @@ double global_sum(MPI_Comm comm, double value) {
 std::int64_t global_sum(MPI_Comm comm, std::int64_t value) {
   return all_reduce(comm, value, MPI_SUM);
 }
+std::int64_t global_sum(MPI_Comm comm, std::int32_t value) {
+  return all_reduce(comm, std::int64_t{value}, MPI_SUM);
+}
+std::int32_t global_max(MPI_Comm comm, std::int32_t value) {
+  return all_reduce(comm, value, MPI_MAX);
+}
+std::int32_t global_min(MPI_Comm comm, std::int32_t value) {
+  return all_reduce(comm, value, MPI_MIN);
+}
 double global_max(MPI_Comm comm, double value) {
   return all_reduce(comm, value, MPI_MAX);
 }

@@ -19,12 +19,16 @@ namespace fsi::common {
 double global_sum(MPI_Comm comm, double value);
 /// @brief Sum of an integer over ranks (e.g. a count of owned entries).
 std::int64_t global_sum(MPI_Comm comm, std::int64_t value);
+/// @brief Sum of 32-bit integers over ranks, in 64 bits (a sum of local counts may not fit in 32).
+std::int64_t global_sum(MPI_Comm comm, std::int32_t value);
 /// @brief Maximum of a scalar over ranks.
 double global_max(MPI_Comm comm, double value);
 std::int64_t global_max(MPI_Comm comm, std::int64_t value);
+std::int32_t global_max(MPI_Comm comm, std::int32_t value);
 /// @brief Minimum of a scalar over ranks.
 double global_min(MPI_Comm comm, double value);
 std::int64_t global_min(MPI_Comm comm, std::int64_t value);
+std::int32_t global_min(MPI_Comm comm, std::int32_t value);
 
 /// @brief Entry-wise sum over ranks of a small array, in place (e.g. a force vector, a few QoIs).
 void global_sum_in_place(MPI_Comm comm, std::span<double> values);
