@@ -40,16 +40,24 @@ class BoundaryState {
   bool has_slip() const { return !slip_nodes_.empty(); }
   /// @brief Largest |u| the Dirichlet data can reach over the run (time-function bounds).
   double max_boundary_speed() const { return max_boundary_speed_; }
-  /// @brief Local nodes of a tag (sorted, owned and ghost). Throws like the constructor for an
-  /// unknown tag.
-  std::vector<std::int32_t> tag_nodes(const std::string& tag, const std::string& where) const;
+  /// @brief 1 for every local node (owned and ghost) on a facet of `tag` anywhere in the mesh: a
+  /// ghost whose tagged facet bounds another rank's cell is found through the halo. Throws
+  /// fsi::common::Error (prefixed with `where`) for an unknown tag. @note Collective.
+  std::vector<char> tag_node_mask(const std::string& tag, const std::string& where) const;
 
  private:
   struct VelocityGroup {  ///< nodes that take the data of one velocity condition
     std::vector<std::int32_t> nodes;
-    std::vector<double> shape;  ///< dim per node: shape(x) * direction * flux scaling
-    TimeFunction amplitude;
+    std::vector<double> shape;  ///< dim per node: shape(x) * direction * flux scaling; empty: u = 0
+    TimeFunction amplitude = TimeFunction::constant(0.0);
   };
+  struct TagGeometry {                 ///< reduced over ranks
+    std::vector<double> lower, upper;  ///< bounding box of the tag's nodes
+    std::vector<double> area_normal;   ///< sum of outward area-normals of its facets
+    std::int64_t facets = 0;
+  };
+  TagGeometry tag_geometry(int tag) const;
+  std::vector<double> facet_normal(std::int32_t f) const;  ///< outward, |n| = facet measure
   struct OutletGroup {
     std::vector<std::int32_t> nodes;
     TimeFunction pressure;  ///< Pa
@@ -57,7 +65,9 @@ class BoundaryState {
     std::vector<double> traction_weight;  ///< dim per traction node: int_Gamma N_a n
   };
   const common::DistributedMesh& mesh_;
+  common::HaloExchange& halo_;
   int dim_ = 0;
+  std::vector<std::int32_t> facet_cell_;  ///< local cell of each local tagged facet
   std::vector<VelocityGroup> velocity_groups_;
   std::vector<OutletGroup> outlets_;
   std::vector<std::int32_t> slip_nodes_;

@@ -95,6 +95,9 @@ struct QuantitySettings {
   std::string analysis_signal;        ///< periodic: the qoi column whose maxima define the period
   int analysis_periods = 3;           ///< periodic: number of settled periods averaged
   double analysis_tolerance = 0.005;  ///< periodic: relative spread of period and peaks to settle
+  /// Reference values of summary keys (benchmark data): the summary adds <key>_reference and
+  /// <key>_error (relative) and the log prints value, reference and error.
+  std::vector<std::pair<std::string, double>> references;
 };
 
 struct StabilitySettings {
@@ -122,6 +125,7 @@ struct FluidConfig {
 /// keys, non-positive density or viscosity, unknown scheme, a bad tableau, two conditions on one
 /// tag, a flow-rate table that is unsorted or holds non-numbers, unknown probe names.
 /// Checks that need the mesh (a tag the mesh lacks) are made by FluidSolver's constructor.
-FluidConfig read_fluid_config(common::config::Block root);
+/// Relative paths (mesh file, flow-rate tables) are resolved against config_file's folder.
+FluidConfig read_fluid_config(common::config::Block root, const std::filesystem::path& config_file);
 
 }  // namespace fsi::fluid

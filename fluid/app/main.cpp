@@ -1,0 +1,45 @@
+// fluid CONFIG.yaml [--set KEY=VALUE]... [--output DIR] [--force] [--help]
+// Standalone CFD run of one scene (fluid_program.hpp). The only place that catches user errors.
+#include <mpi.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "fsi/common/cli.hpp"
+#include "fsi/common/config.hpp"
+#include "fsi/common/error.hpp"
+#include "fsi/common/log.hpp"
+#include "fsi/fluid/fluid_program.hpp"
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int code = 0;
+  try {
+    const auto options = fsi::common::cli::parse(argc, argv);
+    if (options.help) {
+      if (rank == 0)
+        std::cout << fsi::common::cli::help_text("fluid", fsi::fluid::kFluidProgramDescription);
+    } else if (options.print_config_reference) {
+      if (rank == 0)
+        std::cout << fsi::common::config::reference_markdown({fsi::fluid::fluid_config_schema()});
+    } else {
+      fsi::common::log::configure("fluid", MPI_COMM_WORLD, options.log_level);
+      fsi::common::log::set_all_ranks(options.log_all_ranks);
+      code = fsi::fluid::run_fluid_program(options, MPI_COMM_WORLD,
+                                           std::vector<std::string>(argv, argv + argc));
+    }
+  } catch (const fsi::common::Error& e) {
+    // User errors are raised on every rank alike (collective checks): rank 0 reports.
+    if (rank == 0)
+      std::cerr << "fluid: error: " << e.what() << std::endl;
+    code = 1;
+  } catch (const std::exception& e) {
+    std::cerr << "fluid: internal error on rank " << rank << ": " << e.what() << std::endl;
+    MPI_Abort(MPI_COMM_WORLD, 2);  // other ranks may be waiting in a collective
+  }
+  MPI_Finalize();
+  return code;
+}
