@@ -147,6 +147,31 @@ TEST(HaloExchange, ReplicatedMeshBroadcastsAndSumsIntoRankZero) {
   }
 }
 
+// The fluid program runs on a communicator split from the world (MPMD coupling): everything must
+// use the mesh's communicator, never MPI_COMM_WORLD.
+TEST(HaloExchange, WorksOnASplitCommunicator) {
+  MPI_Comm half = MPI_COMM_NULL;
+  MPI_Comm_split(MPI_COMM_WORLD, rank() % 2, rank(), &half);
+  {
+    const Mesh global = unit_square_tri3(6);
+    const DistributedMesh dm = common::distribute(global, half);
+    HaloExchange halo(dm.halo);
+    std::vector<double> f = local_valence(dm, 1);
+    halo.reverse_sum(f, 1);
+    const std::vector<double> serial = valence(global);
+    for (std::int32_t i = 0; i < dm.num_owned_nodes; ++i) {
+      EXPECT_EQ(f[i], serial[dm.global_node[i]]);
+    }
+    const auto owned = all_gather(half, {dm.num_owned_nodes});
+    std::int64_t total = 0;
+    for (const std::int64_t n : owned) {
+      total += n;
+    }
+    EXPECT_EQ(total, global.num_nodes());
+  }
+  MPI_Comm_free(&half);
+}
+
 TEST(HaloPattern, RefusesASelfOwnedGhostOnEveryRank) {
   const std::vector<std::int64_t> global{0, 1};
   const std::vector<int> owner{rank()};  // a ghost "owned" by its own rank
