@@ -72,6 +72,9 @@ class SolidModel {
   /// mu * length_scale^(dim-1): the force scale of the body (N, per unit depth in 2D).
   double force_scale() const;
 
+  /// False when a follower pressure makes the tangent unsymmetric (then LU, not Cholesky).
+  bool symmetric_tangent() const;
+
   /// 1 for each prescribed (Dirichlet) unknown, 0 for a free one.
   const std::vector<char>& prescribed() const;
   /// Set the prescribed unknowns of d to load_factor * their value; free ones are left alone.
@@ -112,12 +115,12 @@ class SolidModel {
   void nodal_stress_fields(std::span<const double> d, std::span<double> von_mises,
                            std::span<double> jacobian) const;
 
-  /// Implementation, by dimension (defined in src/).
+  /// Implementation details (defined in src/): the shared data and the kernels by dimension.
+  struct Base;
   template <int Dim>
   struct Impl;
 
  private:
-  struct Base;
   std::unique_ptr<Base> base_;
 };
 

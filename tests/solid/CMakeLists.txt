@@ -1,0 +1,9 @@
+# Tests of the solid solver (solid/): unit tests on tiny structured meshes (tests/solid/box_mesh.*)
+# and regression runs of the `solid` program on coarse Turek-Hron CSM scenes.
+add_library(fsi_solid_test_support STATIC box_mesh.cpp)
+target_link_libraries(fsi_solid_test_support PUBLIC fsi::solid)
+
+fsi_add_gtest(NAME solid_material SOURCES test_material.cpp LIBS fsi::solid LABELS unit)
+fsi_add_gtest(NAME solid_tangent SOURCES test_tangent.cpp LIBS fsi_solid_test_support LABELS unit)
+fsi_add_gtest(NAME solid_homogeneous SOURCES test_homogeneous.cpp LIBS fsi_solid_test_support
+              LABELS unit)
