@@ -1,6 +1,8 @@
 // Command-line parsing shared by the programs.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "fsi/common/cli.hpp"
 #include "fsi/common/error.hpp"
 
@@ -90,6 +92,10 @@ TEST(Cli, HelpTextListsUsageDescriptionAndEveryOption) {
        {"--set KEY=VALUE", "--output DIR", "--force", "--restart DIR", "--log-all-ranks",
         "--log-level LEVEL", "--print-config-reference", "--help"}) {
     EXPECT_NE(help.find(std::string("  ") + option), std::string::npos) << option;
+  }
+  std::istringstream lines(help);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_LE(line.size(), 100u) << line;
   }
 }
 

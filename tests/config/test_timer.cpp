@@ -135,8 +135,8 @@ TEST(Timers, TableFormat) {
   rows[1] = {"step/pressure solve", 1, 10, 2.5, 0.25, 25.0, 1.25};
   EXPECT_EQ(fsi::common::format_timer_table(rows, 10.0),
             "phase                 calls      total s       mean s  % wall  max/avg\n"
-            "step                     10       5.0000     0.500000    50.0     1.00\n"
-            "  pressure solve         10       2.5000     0.250000    25.0     1.25\n"
+            "step                     10       5.0000          0.5    50.0     1.00\n"
+            "  pressure solve         10       2.5000         0.25    25.0     1.25\n"
             "wall time 10.0000 s (calls and totals: maximum over ranks)\n");
 }
 

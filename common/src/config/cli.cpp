@@ -83,6 +83,27 @@ void apply(Options& options, const OptionSpec& option, const std::string& value)
   }
 }
 
+// Words of `text` in lines of at most `width` columns; lines after the first start at `indent`
+// (the first line is assumed to be placed there by the caller).
+std::string wrap(std::string_view text, std::size_t indent, std::size_t width) {
+  std::istringstream words{std::string(text)};
+  std::string out;
+  std::size_t used = indent;
+  for (std::string word; words >> word;) {
+    if (used > indent && used + 1 + word.size() > width) {
+      out += '\n';
+      out.append(indent, ' ');
+      used = indent;
+    } else if (used > indent) {
+      out += ' ';
+      ++used;
+    }
+    out += word;
+    used += word.size();
+  }
+  return out;
+}
+
 }  // namespace
 
 Options parse(const std::vector<std::string>& args) {
@@ -135,20 +156,24 @@ Options parse(int argc, const char* const* argv) {
 }
 
 std::string help_text(std::string_view program, std::string_view description) {
+  constexpr std::size_t width = 100;
+  constexpr std::size_t column = 32;  // where option help starts
   std::ostringstream out;
   out << "usage: " << program << " CONFIG.yaml [options]\n\n";
   if (!description.empty())
-    out << description << "\n\n";
+    out << wrap(description, 0, width) << "\n\n";
   out << "options:\n";
   for (const OptionSpec& option : kOptions) {
     std::string left = std::string("  ") + option.name;
     if (option.value != nullptr)
       left += std::string(" ") + option.value;
-    out << left;
-    constexpr std::size_t column = 32;
-    out << (left.size() < column ? std::string(column - left.size(), ' ')
-                                 : "\n" + std::string(column, ' '))
-        << option.help << "\n";
+    if (left.size() < column) {
+      left.append(column - left.size(), ' ');
+    } else {
+      left += '\n';
+      left.append(column, ' ');
+    }
+    out << left << wrap(option.help, column, width) << "\n";
   }
   return out.str();
 }

@@ -203,7 +203,7 @@ std::string format_timer_table(const std::vector<TimerRow>& rows, double wall_s)
                 "% wall", "max/avg");
   out << padded("phase") << numbers;
   for (const TimerRow& row : rows) {
-    std::snprintf(numbers, sizeof numbers, " %10lld %12.4f %12.6f %7.1f %8.2f\n",
+    std::snprintf(numbers, sizeof numbers, " %10lld %12.4f %12.4g %7.1f %8.2f\n",
                   static_cast<long long>(row.calls), row.total_s, row.mean_s, row.percent_of_wall,
                   row.imbalance);
     out << padded(std::string(2 * static_cast<std::size_t>(row.depth), ' ') + leaf_of(row.path))
