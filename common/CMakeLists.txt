@@ -3,13 +3,14 @@
 # builds), gathered into the umbrella target fsi::common that the rest of the project links.
 # Public headers: common/include/fsi/common/*.hpp; sources: common/src/<area>/*.cpp.
 
-set(FSI_COMMON_AREAS util config mesh fe parallel io)
+set(FSI_COMMON_AREAS util config mesh fe parallel io checkpoint)
 set(_deps_util MPI::MPI_CXX Eigen3::Eigen)
 set(_deps_config fsi_common_util yaml-cpp)
 set(_deps_mesh fsi_common_util fsi_common_fe fsi_dep::gmsh)
 set(_deps_fe fsi_common_util)
 set(_deps_parallel fsi_common_mesh fsi_dep::metis)
 set(_deps_io fsi_common_parallel PkgConfig::HDF5_MPI)
+set(_deps_checkpoint fsi_common_io fsi_common_config)
 
 add_library(fsi_common INTERFACE)
 add_library(fsi::common ALIAS fsi_common)
