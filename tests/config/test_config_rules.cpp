@@ -202,7 +202,8 @@ TEST(ConfigRules, MissingFileNamesThePath) {
 }
 
 TEST(ConfigRules, FileErrorsUseThePathGiven) {
-  const auto dir = std::filesystem::temp_directory_path() / "fsi_config_rules_test";
+  // Inside the test's working directory (the build tree's tests/): unique per build tree.
+  const auto dir = std::filesystem::current_path() / "scratch_config" / "rules";
   std::filesystem::create_directories(dir);
   const auto file = dir / "fluid.yaml";
   std::ofstream(file) << edited("dt: 1e-3", "dt: -1e-3");

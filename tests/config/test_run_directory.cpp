@@ -22,14 +22,15 @@ std::string slurp(const fs::path& path) {
   return text.str();
 }
 
-// A fresh directory for this test and rank count (np1 and np2 may run at the same time).
+// A fresh directory for this test and rank count (np1 and np2 may run at the same time), inside
+// the test's working directory (the build tree's tests/), so that two build trees never collide.
 fs::path scratch(const std::string& name) {
   int size = 1;
   int rank = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  const fs::path dir =
-      fs::temp_directory_path() / ("fsi_run_directory_" + name + "_np" + std::to_string(size));
+  const fs::path dir = fs::current_path() / "scratch_config" /
+                       ("run_directory_" + name + "_np" + std::to_string(size));
   if (rank == 0) {
     fs::remove_all(dir);
   }
