@@ -2,9 +2,11 @@
 //
 // Every rank runs every test. Rank 0 prints the usual GoogleTest report; the other ranks are silent
 // unless they fail. Two rules keep a failing rank from hanging the others:
-//  * a fatal failure (ASSERT_*) on any rank prints its message with the rank and aborts the whole job
+//  * a fatal failure (ASSERT_*) on any rank prints its message with the rank and aborts the whole
+//  job
 //    with MPI_Abort: the ranks still waiting in a collective are killed, the test fails;
-//  * non-fatal failures (EXPECT_*) are counted per test and reduced at the end of each test, so rank 0
+//  * non-fatal failures (EXPECT_*) are counted per test and reduced at the end of each test, so
+//  rank 0
 //    reports "FAILED on N rank(s)"; the exit code is the maximum over ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -14,7 +16,7 @@
 namespace {
 
 class MpiFailureListener : public testing::EmptyTestEventListener {
-public:
+ public:
   explicit MpiFailureListener(int rank) : rank_(rank) {}
 
   void OnTestPartResult(const testing::TestPartResult& result) override {
@@ -48,7 +50,7 @@ public:
     failures_in_test_ = 0;
   }
 
-private:
+ private:
   int rank_;
   int failures_in_test_ = 0;
 };

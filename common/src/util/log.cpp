@@ -30,10 +30,10 @@ int rank_in(MPI_Comm comm) {
 
 const char* tag(Level level) {
   switch (level) {
-  case Level::debug: return "debug: ";
-  case Level::info: return "";
-  case Level::warning: return "warning: ";
-  case Level::error: return "error: ";
+    case Level::debug: return "debug: ";
+    case Level::info: return "";
+    case Level::warning: return "warning: ";
+    case Level::error: return "error: ";
   }
   return "";
 }
@@ -46,9 +46,15 @@ void configure(std::string_view program, MPI_Comm comm, Level level) {
   state().level = level;
 }
 
-void set_all_ranks(bool all_ranks) { state().all_ranks = all_ranks; }
-void set_level(Level level) { state().level = level; }
-Level level() { return state().level; }
+void set_all_ranks(bool all_ranks) {
+  state().all_ranks = all_ranks;
+}
+void set_level(Level level) {
+  state().level = level;
+}
+Level level() {
+  return state().level;
+}
 
 void write(Level level, const std::string& message) {
   const State& s = state();

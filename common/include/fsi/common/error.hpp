@@ -1,8 +1,11 @@
 #pragma once
 // Two tiers of checks (see STYLE.md):
-//  * FSI_CHECK: user errors (bad config, bad mesh, unstable run). Always on; throws fsi::common::Error
-//    whose message says what and where. Only main() catches, prints, flushes output and exits non-zero.
-//  * FSI_ASSERT: internal invariants. Always on too (the cost is negligible outside inner loops); throws
+//  * FSI_CHECK: user errors (bad config, bad mesh, unstable run). Always on; throws
+//  fsi::common::Error
+//    whose message says what and where. Only main() catches, prints, flushes output and exits
+//    non-zero.
+//  * FSI_ASSERT: internal invariants. Always on too (the cost is negligible outside inner loops);
+//  throws
 //    InternalError naming the source location, the condition and the MPI rank.
 #include <sstream>
 #include <stdexcept>
@@ -12,13 +15,13 @@ namespace fsi::common {
 
 /// A problem with the user's input or run (config, mesh, instability): message is for the user.
 class Error : public std::runtime_error {
-public:
+ public:
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
 /// A broken invariant inside the code: a bug, not a user error.
 class InternalError : public std::logic_error {
-public:
+ public:
   explicit InternalError(const std::string& what) : std::logic_error(what) {}
 };
 
@@ -27,25 +30,26 @@ public:
 
 }  // namespace fsi::common
 
-/// Throw fsi::common::Error with a streamed message when cond is false: FSI_CHECK(dt > 0, "dt " << dt);
-#define FSI_CHECK(cond, stream_message)                                                            \
-  do {                                                                                             \
-    if (!(cond)) {                                                                                 \
-      std::ostringstream fsi_check_os_;                                                            \
-      fsi_check_os_ << stream_message;                                                             \
-      throw ::fsi::common::Error(fsi_check_os_.str());                                             \
-    }                                                                                              \
+/// Throw fsi::common::Error with a streamed message when cond is false: FSI_CHECK(dt > 0, "dt " <<
+/// dt);
+#define FSI_CHECK(cond, stream_message)                \
+  do {                                                 \
+    if (!(cond)) {                                     \
+      std::ostringstream fsi_check_os_;                \
+      fsi_check_os_ << stream_message;                 \
+      throw ::fsi::common::Error(fsi_check_os_.str()); \
+    }                                                  \
   } while (false)
 
 /// Throw fsi::common::Error unconditionally with a streamed message.
 #define FSI_FAIL(stream_message) FSI_CHECK(false, stream_message)
 
 /// Invariant check; throws InternalError with file, line, condition and rank.
-#define FSI_ASSERT(cond, stream_message)                                                           \
-  do {                                                                                             \
-    if (!(cond)) {                                                                                 \
-      std::ostringstream fsi_assert_os_;                                                           \
-      fsi_assert_os_ << stream_message;                                                            \
-      ::fsi::common::throw_internal_error(__FILE__, __LINE__, #cond, fsi_assert_os_.str());        \
-    }                                                                                              \
+#define FSI_ASSERT(cond, stream_message)                                                    \
+  do {                                                                                      \
+    if (!(cond)) {                                                                          \
+      std::ostringstream fsi_assert_os_;                                                    \
+      fsi_assert_os_ << stream_message;                                                     \
+      ::fsi::common::throw_internal_error(__FILE__, __LINE__, #cond, fsi_assert_os_.str()); \
+    }                                                                                       \
   } while (false)
