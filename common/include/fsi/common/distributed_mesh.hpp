@@ -22,17 +22,20 @@
 
 namespace fsi::common {
 
+/// @brief A mesh distributed over comm (see the file comment for ownership and numbering).
 struct DistributedMesh {
   MPI_Comm comm = MPI_COMM_NULL;  ///< the program's communicator (not necessarily MPI_COMM_WORLD)
   /// This rank's cells and every node they touch, in local numbering; the tagged facets that bound
-  /// owned cells; the named points whose node is local (owned or ghost: a point with
-  /// points.at(name) < num_owned_nodes is owned here, and on exactly one rank). Tag maps and source
-  /// are copied from the input mesh.
+  /// owned cells (a tagged interface facet, between two cells, only on the rank of the cell
+  /// facet_to_cell() picks, so that no facet is counted twice); the named points whose node is
+  /// local (owned or ghost: a point with points.at(name) < num_owned_nodes is owned here, and on
+  /// exactly one rank). Tag maps and source are copied from the input mesh.
   Mesh local;
-  std::int32_t num_owned_nodes =
-      0;  ///< local nodes [0, num_owned_nodes) are owned, the rest ghosts
-  std::int32_t num_owned_cells = 0;  ///< local cells [0, num_owned_cells) are owned (all of them
-                                     ///< after distribute(); only on rank 0 after replicated())
+  /// Local nodes [0, num_owned_nodes) are owned, the rest are ghosts.
+  std::int32_t num_owned_nodes = 0;
+  /// Local cells [0, num_owned_cells) are owned: all of them after distribute(), all on rank 0 and
+  /// none elsewhere after replicated().
+  std::int32_t num_owned_cells = 0;
   std::vector<std::int64_t> global_node;  ///< local -> global node index (the input's numbering)
   std::vector<std::int64_t> global_cell;  ///< local -> global cell index
   std::int64_t num_global_nodes = 0;

@@ -36,8 +36,8 @@ namespace fsi::common {
 /// recv_indices[recv_offsets[k] .. recv_offsets[k+1]). The reverse sum runs the same maps
 /// backwards.
 struct HaloPattern {
-  MPI_Comm comm =
-      MPI_COMM_NULL;  ///< duplicate of the caller's communicator (freed with the last copy)
+  /// A duplicate of the caller's communicator, freed when the last copy of the pattern goes.
+  MPI_Comm comm = MPI_COMM_NULL;
   std::int32_t num_owned = 0;
   std::int32_t num_ghosts = 0;
   std::vector<int> send_ranks;  ///< sorted ascending
