@@ -11,10 +11,11 @@
 //     check_time_step: true       # refuse a fixed time.dt above the critical step
 //     extra_inertia: true         # carry (rho_s - rho_f) on the solid side (coupled_extra_inertia)
 //     max_speed: 0                # m/s, stop when a node moves faster (0: the wave speed)
-//     points: [{name: A, x: [0.6, 0.2]}]   # material points reported as tip_x, tip_y, ...
 //
-// The time step and the end time come from the solid.yaml `time:` block (dt optional: absent
-// means the agreed automatic step, coupled_time_step.hpp).
+// The rest comes from the solid's own config (solid_config.hpp): the time step and the end time
+// from `time:` (dt optional: absent means the agreed automatic step, coupled_time_step.hpp), the
+// recorded material points from `points:` (the first one is the run's tip: tip_x, tip_y), the
+// output intervals from `output:`.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,13 +26,6 @@
 
 namespace fsi::solid {
 
-/// @brief A named material point whose displacement is recorded (Turek-Hron point A).
-struct CoupledPoint {
-  std::string name;
-  std::vector<double> x;  ///< reference position, dim values
-  std::string where;      ///< config location, for errors
-};
-
 /// @brief Settings of the solid program in a coupled run (the solid.yaml `coupling:` block).
 struct CoupledSolidSettings {
   coupler::TransportSettings transport;
@@ -40,7 +34,6 @@ struct CoupledSolidSettings {
   bool check_time_step = true;
   bool extra_inertia = true;
   double max_speed = 0.0;  ///< 0: the dilatational wave speed of the solid
-  std::vector<CoupledPoint> points;
 };
 
 /// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that

@@ -1,0 +1,195 @@
+// The fluid program of a coupled run, from the command line to the summary (see
+// coupled_fluid_driver.hpp): read the configs, connect, agree on dt, hand-shake, loop, summarise.
+#include "fsi/fluid/coupled_fluid_driver.hpp"
+
+#include <optional>
+#include <sstream>
+
+#include "coupled_fluid_loop.hpp"
+#include "coupled_fluid_summary.hpp"
+#include "fsi/common/config_document.hpp"
+#include "fsi/common/distributed_mesh.hpp"
+#include "fsi/common/error.hpp"
+#include "fsi/common/gmsh_mesher.hpp"
+#include "fsi/common/log.hpp"
+#include "fsi/common/mpi_utils.hpp"
+#include "fsi/common/reductions.hpp"
+#include "fsi/common/run_directory.hpp"
+#include "fsi/coupler/participant.hpp"
+#include "fsi/fluid/coupled_fluid_settings.hpp"
+#include "fsi/fluid/coupled_time_step.hpp"
+#include "fsi/fluid/fluid_config.hpp"
+
+namespace fsi::fluid {
+namespace {
+
+struct Configs {
+  common::config::Document doc;
+  FluidConfig fluid;
+  CoupledFluidSettings coupled;
+};
+
+Configs read_configs(const common::cli::Options& cli) {
+  auto doc = common::config::Document::from_file(cli.config_file, cli.overrides);
+  common::config::Block root = doc.root("fluid");
+  FluidConfig fluid = read_fluid_config(root, cli.config_file);
+  std::optional<CoupledFluidSettings> coupled = read_coupled_fluid_settings(root);
+  root.finish();
+  FSI_CHECK(coupled.has_value(), cli.config_file.string()
+                                     << ": no top-level 'coupling' block, so this is not a "
+                                        "coupled scene (run the fluid alone instead)");
+  return {std::move(doc), std::move(fluid), std::move(*coupled)};
+}
+
+common::Mesh load_fluid_mesh(const FluidConfig& config, const common::RunDirectory& run,
+                             MPI_Comm comm) {
+  common::MeshSpec spec;
+  spec.file = config.mesh.file;
+  if (config.mesh.size)
+    spec.parameters["h"] = *config.mesh.size;
+  spec.order = 1;
+  spec.output_dir = run.path();
+  return common::load_mesh(spec, comm);
+}
+
+/// The fluid's proposal: the tableau's stable step for the expected flow speed (time_step_limit).
+TimeStepProposal propose_time_step(const FluidSolver& solver, const FluidConfig& config,
+                                   const CoupledFluidSettings& coupled) {
+  const double speed = coupled.flow_speed > 0.0
+                           ? coupled.flow_speed
+                           : 2.0 * solver.boundary_state().max_boundary_speed();
+  const StepLimit limit = solver.stable_step_for_speed(speed);
+  std::ostringstream reason;
+  reason << config.time.tableau.name << " at flow speed " << speed << " m/s: convective "
+         << limit.convective << " s, viscous " << limit.viscous << " s";
+  return {limit.combined, config.time.safety, config.time.dt, reason.str()};
+}
+
+/// What both programs must agree on, compared in the handshake (coupler/settings.hpp).
+coupler::SharedSettings shared_settings(double dt, const FluidConfig& config,
+                                        coupler::TransportKind transport) {
+  coupler::SharedSettings shared;
+  shared.set("dt", dt);
+  shared.set("end_time", config.time.end_time);
+  shared.set("fluid_density", config.fluid.density);
+  shared.set("transport", std::string(coupler::transport_kind_name(transport)));
+  return shared;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::ostringstream os;
+  for (const auto& w : words) os << (&w == &words.front() ? "" : " ") << w;
+  return os.str();
+}
+
+/// Seconds per phase for summary.yaml: the coupler's own split, the fluid step and its pressure
+/// solves (the solver's phases whose name says "pressure").
+std::vector<std::pair<std::string, double>> summary_timings(const common::Timers& timers,
+                                                            const coupler::FluidCoupling& coupling,
+                                                            MPI_Comm comm) {
+  std::vector<std::pair<std::string, double>> out;
+  double fluid_step = 0.0, pressure = 0.0, output = 0.0, receive_wait = 0.0;
+  for (const auto& row : timers.rows(comm)) {
+    if (row.path == "fluid step")
+      fluid_step = row.total_s;
+    if (row.path.find("pressure") != std::string::npos && row.depth == 1)
+      pressure += row.total_s;
+    if (row.path == "output")
+      output = row.total_s;
+    if (row.path == "coupling receive")
+      receive_wait = row.total_s;
+  }
+  const auto& c = coupling.timings();
+  double phases[] = {c.locate, c.spread, c.interpolate, c.send, c.receive};
+  common::global_max_in_place(comm, phases);
+  out.emplace_back("fluid_step_s", fluid_step);
+  out.emplace_back("pressure_solve_s", pressure);
+  out.emplace_back("coupling_locate_s", phases[0]);
+  out.emplace_back("coupling_spread_s", phases[1]);
+  out.emplace_back("coupling_interpolate_s", phases[2]);
+  out.emplace_back("coupling_send_s", phases[3]);
+  out.emplace_back("coupling_receive_s", phases[4]);
+  out.emplace_back("coupling_s", phases[0] + phases[1] + phases[2] + phases[3]);
+  out.emplace_back("waiting_for_solid_s", receive_wait - phases[0]);
+  out.emplace_back("output_s", output);
+  return out;
+}
+
+/// Everything after the connection; errors from here on are told to the solid by the caller.
+int run_connected(coupler::Participant& me, Configs& configs, const common::cli::Options& cli,
+                  const std::vector<std::string>& command_line) {
+  const MPI_Comm comm = me.comm();
+  common::log::configure("fluid", comm, cli.log_level);
+  common::log::set_all_ranks(cli.log_all_ranks);
+  common::Timers timers;
+  const auto dir = cli.output_dir.value_or(common::default_output_directory(cli.config_file));
+  const auto run = common::RunDirectory::create(comm, dir,
+                                                {.program = "fluid",
+                                                 .force = cli.force,
+                                                 .config_file = cli.config_file,
+                                                 .command_line = command_line});
+  if (common::comm_rank(comm) == 0) {
+    run.write_file("fluid.config.resolved.yaml", configs.doc.resolved_yaml());
+  }
+  common::log::info("coupled run of ", cli.config_file.string(), " with the solid (",
+                    me.partner_size(), " rank(s), transport ",
+                    coupler::transport_kind_name(configs.coupled.transport.kind), "), output ",
+                    run.path().string());
+
+  const common::Mesh global = load_fluid_mesh(configs.fluid, run, comm);
+  const common::DistributedMesh mesh = common::distribute(global, comm);
+  common::log::info("fluid mesh: ", mesh.num_global_nodes, " nodes, ", mesh.num_global_cells,
+                    " cells on ", common::comm_size(comm), " rank(s)");
+  FluidSolver solver(mesh, configs.fluid, &timers);
+
+  const TimeStepProposal proposal = propose_time_step(solver, configs.fluid, configs.coupled);
+  const AgreedTimeStep agreed =
+      agree_time_step(proposal, configs.coupled.transport.kind, configs.coupled.check_time_step);
+  common::log::info("time step: ", agreed.explanation, "; fluid: ", proposal.stable_reason);
+
+  coupler::FluidCouplingSettings cs;
+  cs.shared = shared_settings(agreed.dt, configs.fluid, configs.coupled.transport.kind);
+  cs.location = configs.coupled.location;
+  coupler::FluidCoupling coupling(me, mesh, cs);
+  common::log::info("coupled with ", coupling.num_solid_nodes(), " solid nodes; ",
+                    static_cast<long long>(configs.fluid.time.end_time / agreed.dt + 0.5),
+                    " steps to t = ", configs.fluid.time.end_time, " s");
+
+  CoupledFluidLoop loop(solver, coupling, configs.coupled, agreed.dt, configs.fluid.time.end_time,
+                        run, timers);
+  loop.run();
+  common::log::info("timings:\n", timers.table(comm));
+
+  CoupledRunFacts facts;
+  facts.run_dir = run.path();
+  facts.scene = cli.config_file.parent_path().filename().string();
+  facts.command_line = joined(command_line);
+  facts.dt = agreed.dt;
+  facts.dt_explanation = agreed.explanation;
+  facts.steps = solver.steps();
+  facts.time = solver.time();
+  facts.wall_time_s = common::global_max(comm, timers.wall_s());
+  facts.nodes = mesh.num_global_nodes;
+  facts.cells = mesh.num_global_cells;
+  facts.ranks = common::comm_size(comm);
+  facts.timings = summary_timings(timers, coupling, comm);
+  facts.settings = &configs.coupled;
+  write_coupled_summary(comm, facts);
+  return 0;
+}
+
+}  // namespace
+
+int run_coupled_fluid(const common::cli::Options& cli,
+                      const std::vector<std::string>& command_line) {
+  Configs configs = read_configs(cli);
+  coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
+  try {
+    return run_connected(me, configs, cli, command_line);
+  } catch (const std::exception& e) {
+    me.abort_partner(e.what());
+    throw;
+  }
+}
+
+}  // namespace fsi::fluid

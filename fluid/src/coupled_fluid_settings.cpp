@@ -1,0 +1,150 @@
+// The fluid.yaml `coupling:` block: each key is documented here, where it is read.
+#include "fsi/fluid/coupled_fluid_settings.hpp"
+
+#include "fsi/common/config_document.hpp"
+
+namespace fsi::fluid {
+namespace {
+
+/// The summary keys a `reference:` block may give (coupled_fluid_driver.hpp, summary.yaml).
+const char* const kReferenceKeys[] = {"tip_x_mean", "tip_x_amplitude", "tip_x_frequency",
+                                      "tip_y_mean", "tip_y_amplitude", "tip_y_frequency",
+                                      "drag_mean",  "drag_amplitude",  "drag_frequency",
+                                      "lift_mean",  "lift_amplitude",  "lift_frequency"};
+
+coupler::LocationSettings read_location(common::config::Block b) {
+  coupler::LocationSettings s;
+  s.barycentric_tolerance =
+      b.get<double>("barycentric_tolerance")
+          .doc("a solid node is inside a fluid cell when each barycentric coordinate is >= -tol")
+          .non_negative()
+          .less_than(0.1)
+          .or_default(s.barycentric_tolerance);
+  s.relocate_distance = b.get<double>("relocate_distance")
+                            .doc(
+                                "nodes that moved less than this many cell sizes are found by "
+                                "walking from their last cell, the others in the spatial bins")
+                            .positive()
+                            .or_default(s.relocate_distance);
+  const std::string outside =
+      b.get<std::string>("outside")
+          .doc(
+              "a solid node in no fluid cell: stop with an error, or take the nearest cell "
+              "within outside_distance")
+          .one_of({"error", "nearest"})
+          .or_default("error");
+  s.outside =
+      outside == "nearest" ? coupler::OutsidePolicy::nearest : coupler::OutsidePolicy::error;
+  s.outside_distance = b.get<double>("outside_distance")
+                           .unit("m")
+                           .doc("outside = nearest: the largest distance to the nearest cell")
+                           .non_negative()
+                           .or_default(0.0);
+  b.check(s.outside != coupler::OutsidePolicy::nearest || s.outside_distance > 0.0,
+          "outside_distance", "must be > 0 when outside is 'nearest'");
+  return s;
+}
+
+}  // namespace
+
+coupler::TransportSettings read_transport_settings(common::config::Block b) {
+  coupler::TransportSettings s;
+  const std::string kind =
+      b.get<std::string>("kind")
+          .doc(
+              "how the programs find each other: mpmd (one mpirun job, fsirun's default), "
+              "split (one executable running both), mpi-port (two jobs, ompi-server), socket")
+          .one_of({"mpmd", "split", "mpi-port", "socket"})
+          .or_default("mpmd");
+  s.kind = coupler::parse_transport_kind(kind);
+  s.address_file = b.get<std::string>("address_file")
+                       .doc(
+                           "mpi-port / socket: the file through which the fluid publishes its "
+                           "address (relative to the working directory)")
+                       .or_default("");
+  s.host = b.get<std::string>("host")
+               .doc("socket: address to listen on / connect to")
+               .or_default(s.host);
+  s.port = b.get<int>("port")
+               .doc("socket: TCP port of fluid rank 0 (0: chosen by the system)")
+               .min(0)
+               .max(65535)
+               .or_default(s.port);
+  s.connect_timeout = b.get<double>("connect_timeout")
+                          .unit("s")
+                          .doc("wait at most this long for the partner to connect and answer")
+                          .positive()
+                          .or_default(s.connect_timeout);
+  s.exchange_timeout = b.get<double>("exchange_timeout")
+                           .unit("s")
+                           .doc("wait at most this long for any one message of a step")
+                           .positive()
+                           .or_default(s.exchange_timeout);
+  b.check(s.kind == coupler::TransportKind::mpmd || s.kind == coupler::TransportKind::split ||
+              !s.address_file.empty() || (s.kind == coupler::TransportKind::socket && s.port > 0),
+          "address_file", "is required for transport '" + kind + "'");
+  return s;
+}
+
+bool config_is_coupled(const std::filesystem::path& config_file) {
+  return common::config::Document::from_file(config_file).root("fluid").contains("coupling");
+}
+
+std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::Block root) {
+  std::optional<common::config::Block> block =
+      root.block("coupling")
+          .doc(
+              "present: the scene is coupled (seed Algorithm 1) and this program runs its "
+              "coupled driver with the solid program (launch both with build/bin/fsirun)")
+          .optional();
+  if (!block)
+    return std::nullopt;
+  common::config::Block& b = *block;
+  CoupledFluidSettings s;
+  s.transport = read_transport_settings(
+      b.block("transport").doc("how to reach the solid program").or_empty());
+  s.location = read_location(
+      b.block("location").doc("how the solid nodes are located in the fluid cells").or_empty());
+  s.flow_speed = b.get<double>("flow_speed")
+                     .unit("m/s")
+                     .doc(
+                         "the largest flow speed expected, for the convective limit of the "
+                         "time step at start (0: twice the largest boundary speed)")
+                     .non_negative()
+                     .or_default(0.0);
+  s.check_time_step = b.get<bool>("check_time_step")
+                          .doc("refuse a prescribed time.dt above either program's stable step")
+                          .or_default(true);
+  s.stability_check_every =
+      b.get<int>("stability_check_every")
+          .doc("steps between checks of the current convective limit against dt (0: never)")
+          .min(0)
+          .or_default(100);
+  s.body_boundaries =
+      b.get<std::vector<std::string>>("body_boundaries")
+          .doc(
+              "boundary tags of the rigid part of the immersed body (e.g. the cylinder): their "
+              "reaction is added to the flag's force for drag and lift")
+          .or_default({});
+  s.periodic_tolerance = b.get<double>("periodic_tolerance")
+                             .doc(
+                                 "the state is periodic when the last two periods' amplitudes "
+                                 "agree with the two before within this fraction")
+                             .positive()
+                             .less_than(1.0)
+                             .or_default(s.periodic_tolerance);
+  common::config::Block reference =
+      b.block("reference")
+          .doc(
+              "reference values of summary keys, printed beside the results (summary.yaml gets "
+              "<key>_error, relative)")
+          .or_empty();
+  for (const char* key : kReferenceKeys) {
+    if (auto value = reference.get<double>(key).doc("reference value").optional()) {
+      s.reference[key] = *value;
+    }
+  }
+  return s;
+}
+
+}  // namespace fsi::fluid

@@ -1,0 +1,200 @@
+// The solid program of a coupled run, from the command line to the end (see
+// coupled_solid_driver.hpp): read the configs, connect, agree on dt, hand-shake, loop, summarise.
+#include "fsi/solid/coupled_solid_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <sstream>
+
+#include "coupled_solid_loop.hpp"
+#include "fsi/common/config_document.hpp"
+#include "fsi/common/error.hpp"
+#include "fsi/common/gmsh_mesher.hpp"
+#include "fsi/common/log.hpp"
+#include "fsi/common/mpi_utils.hpp"
+#include "fsi/common/reductions.hpp"
+#include "fsi/common/run_directory.hpp"
+#include "fsi/common/summary_writer.hpp"
+#include "fsi/coupler/participant.hpp"
+#include "fsi/solid/coupled_critical_step.hpp"
+#include "fsi/solid/coupled_solid_settings.hpp"
+#include "fsi/solid/coupled_time_step.hpp"
+#include "fsi/solid/solid_config.hpp"
+
+namespace fsi::solid {
+namespace {
+
+struct Configs {
+  common::config::Document doc;
+  SolidConfig solid;
+  CoupledSolidSettings coupled;
+};
+
+Configs read_configs(const common::cli::Options& cli) {
+  auto doc = common::config::Document::from_file(cli.config_file, cli.overrides);
+  common::config::Block root = doc.root("solid");
+  SolidConfig solid = read_solid_config(root, cli.config_file);
+  std::optional<CoupledSolidSettings> coupled = read_coupled_solid_settings(root);
+  root.finish();
+  FSI_CHECK(coupled.has_value(), cli.config_file.string()
+                                     << ": no top-level 'coupling' block, so this is not a "
+                                        "coupled scene (run the solid alone instead)");
+  FSI_CHECK(solid.time.end_time > 0.0, cli.config_file.string()
+                                           << ": time.end_time must be > 0 in a coupled scene (got "
+                                           << solid.time.end_time
+                                           << "): the solid program decides when the run ends");
+  return {std::move(doc), std::move(solid), std::move(*coupled)};
+}
+
+common::Mesh load_solid_mesh(const SolidConfig& config, const common::RunDirectory& run,
+                             MPI_Comm comm) {
+  common::MeshSpec spec;
+  spec.file = config.mesh.file;
+  if (config.mesh.size)
+    spec.parameters["h"] = *config.mesh.size;
+  spec.order = 2;
+  spec.output_dir = run.path();
+  return common::load_mesh(spec, comm);
+}
+
+/// What both programs must agree on, compared in the handshake (the fluid sets the same keys).
+coupler::SharedSettings shared_settings(double dt, const Configs& c) {
+  coupler::SharedSettings shared;
+  shared.set("dt", dt);
+  shared.set("end_time", c.solid.time.end_time);
+  shared.set("fluid_density", c.coupled.fluid_density);
+  shared.set("transport", std::string(coupler::transport_kind_name(c.coupled.transport.kind)));
+  return shared;
+}
+
+std::int64_t number_of_steps(const SolidTimeSettings& time, double dt) {
+  // end_time / dt rounded up, but a quotient within round-off of an integer is that integer.
+  const double q = time.end_time / dt;
+  auto steps = static_cast<std::int64_t>(std::ceil(q - 1e-9 * std::max(1.0, q)));
+  if (time.max_steps > 0)
+    steps = std::min(steps, time.max_steps);
+  return steps;
+}
+
+void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const SolidModel& model,
+                         const CriticalStep& critical, const CoupledSolidLoop& loop,
+                         const common::Timers& timers, double relaxation) {
+  double step = 0.0, coupling = 0.0, output = 0.0;
+  for (const auto& row : timers.rows(comm)) {
+    if (row.path == "solid step")
+      step = row.total_s;
+    if (row.path == "coupling send" || row.path == "coupling receive")
+      coupling += row.total_s;
+    if (row.path == "output")
+      output = row.total_s;
+  }
+  common::SummaryWriter s;
+  s.set("solid_steps", loop.steps());
+  s.set("solid_step_s", step);
+  s.set("solid_coupling_s", coupling);
+  s.set("solid_output_s", output);
+  s.set("solid_wall_time_s", common::global_max(comm, timers.wall_s()));
+  s.set("solid_critical_step", critical.dt);
+  s.set("solid_wave_speed", critical.wave_speed);
+  s.set("solid_min_size", critical.min_size);
+  s.set("solid_density", model.density());
+  s.set("extra_inertia_relaxation", relaxation);
+  s.set("solid_nodes", static_cast<std::int64_t>(model.num_nodes()));
+  s.set("solid_cells", static_cast<std::int64_t>(model.num_cells()));
+  s.set("solid_ranks", common::comm_size(comm));
+  s.write(comm, run.path() / "solid-summary.yaml");
+}
+
+int run_connected(coupler::Participant& me, const Configs& c, const common::cli::Options& cli,
+                  const std::vector<std::string>& command_line) {
+  const MPI_Comm comm = me.comm();
+  common::log::configure("solid", comm, cli.log_level);
+  common::log::set_all_ranks(cli.log_all_ranks);
+  common::Timers timers;
+  const auto dir = cli.output_dir.value_or(common::default_output_directory(cli.config_file));
+  const auto run = common::RunDirectory::create(comm, dir,
+                                                {.program = "solid",
+                                                 .force = cli.force,
+                                                 .config_file = cli.config_file,
+                                                 .command_line = command_line});
+  if (common::comm_rank(comm) == 0) {
+    run.write_file("solid.config.resolved.yaml", c.doc.resolved_yaml());
+  }
+  if (common::comm_size(comm) > 1) {
+    common::log::warning("the coupled solid runs on its rank 0; the other ",
+                         common::comm_size(comm) - 1, " solid rank(s) only take part in checks");
+  }
+
+  const common::Mesh mesh = load_solid_mesh(c.solid, run, comm);
+  const SolidModel model(mesh, Material(c.solid.law, c.solid.lame), c.solid.density,
+                         c.solid.conditions, /*allow_floating=*/true);
+  const double rho_eff = std::min(c.solid.density, c.coupled.fluid_density);
+  const CriticalStep critical = critical_step(model, rho_eff);
+  std::ostringstream reason;
+  reason << "critical step h_min / c = " << critical.min_size << " m / " << critical.wave_speed
+         << " m/s at cell " << critical.cell << " (dilatational wave speed at rho = " << rho_eff
+         << " kg/m^3)";
+  common::log::info("solid: ", model.num_nodes(), " nodes, ", model.num_cells(), " ",
+                    common::cell_type_name(mesh.cell_type), " cells, rho_s = ", model.density(),
+                    " kg/m^3, rho_f = ", c.coupled.fluid_density, " kg/m^3; ", reason.str());
+
+  const TimeStepProposal proposal{critical.dt, c.coupled.safety, c.solid.time.dt, reason.str()};
+  const AgreedTimeStep agreed =
+      agree_time_step(proposal, c.coupled.transport.kind, c.coupled.check_time_step);
+  common::log::info("time step: ", agreed.explanation);
+
+  std::vector<std::int64_t> ids;
+  if (common::comm_rank(comm) == 0) {
+    ids.resize(static_cast<std::size_t>(model.num_nodes()));
+    std::iota(ids.begin(), ids.end(), std::int64_t{0});
+  }
+  coupler::SolidCouplingSettings cs;
+  cs.shared = shared_settings(agreed.dt, c);
+  coupler::SolidCoupling coupling(me, model.dim(), ids, cs);
+
+  CoupledSolidRunSettings rs;
+  rs.dt = agreed.dt;
+  rs.steps = number_of_steps(c.solid.time, agreed.dt);
+  rs.max_speed = c.coupled.max_speed > 0.0 ? c.coupled.max_speed : critical.wave_speed;
+  rs.fluid_density = c.coupled.fluid_density;
+  rs.extra_inertia = c.coupled.extra_inertia;
+  rs.output_every = c.solid.output.every;
+  rs.qoi_every = c.solid.output.qoi_every;
+  const double relaxation = std::min(1.0, c.coupled.fluid_density / c.solid.density);
+  if (c.solid.density != c.coupled.fluid_density) {
+    common::log::info("extra inertia (rho_s - rho_f) = ", c.solid.density - c.coupled.fluid_density,
+                      " kg/m^3 on the solid side ",
+                      rs.extra_inertia ? "(relaxation " + std::to_string(relaxation) + ")"
+                                       : std::string("switched OFF (coupling.extra_inertia)"));
+  }
+  common::log::info("coupled with ", coupling.num_fluid_ranks(), " fluid rank(s): ", rs.steps,
+                    " steps of ", rs.dt, " s to t = ", rs.steps * rs.dt, " s");
+
+  CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers);
+  loop.run();
+  write_solid_summary(comm, run, model, critical, loop, timers, relaxation);
+  {
+    common::ScopedTimer t(timers, "coupling finalize");
+    coupling.finalize();
+  }
+  common::log::info("timings:\n", timers.table(comm));
+  return 0;
+}
+
+}  // namespace
+
+int run_coupled_solid(const common::cli::Options& cli,
+                      const std::vector<std::string>& command_line) {
+  const Configs configs = read_configs(cli);
+  coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
+  try {
+    return run_connected(me, configs, cli, command_line);
+  } catch (const std::exception& e) {
+    me.abort_partner(e.what());
+    throw;
+  }
+}
+
+}  // namespace fsi::solid

@@ -1,0 +1,198 @@
+// The solid side of seed Algorithm 1, step by step (see coupled_solid_loop.hpp).
+#include "coupled_solid_loop.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "fsi/common/error.hpp"
+#include "fsi/common/log.hpp"
+#include "fsi/common/mpi_utils.hpp"
+
+namespace fsi::solid {
+namespace {
+
+std::vector<std::string> series_columns(const std::vector<PointProbe>& probes, int dim) {
+  std::vector<std::string> columns{"time"};
+  const char* axes[] = {"_x", "_y", "_z"};
+  for (std::size_t p = 0; p < probes.size(); ++p) {
+    const std::string name = p == 0 ? std::string("tip") : probes[p].name;
+    for (int k = 0; k < dim; ++k) columns.push_back(name + axes[k]);
+  }
+  const char* force_axes[] = {"flag_drag", "flag_lift", "flag_force_z"};
+  for (int k = 0; k < dim; ++k) columns.emplace_back(force_axes[k]);
+  columns.emplace_back("elastic_energy");
+  return columns;
+}
+
+}  // namespace
+
+CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
+                                   coupler::SolidCoupling& coupling,
+                                   const std::vector<PointSettings>& points,
+                                   const CoupledSolidRunSettings& run,
+                                   const common::RunDirectory& dir, common::Timers& timers)
+    : comm_(comm),
+      root_(common::comm_rank(comm) == 0),
+      model_(model),
+      coupling_(coupling),
+      run_(run),
+      timers_(timers),
+      flag_force_(static_cast<std::size_t>(model.dim()), 0.0),
+      progress_(comm, {.label = "solid", .t_start = 0.0, .t_end = run.dt * run.steps}) {
+  for (const PointSettings& p : points) {
+    probes_.push_back(locate_point(model.mesh(), p.name, p.x, p.where));
+  }
+  if (!root_)
+    return;
+  solid_.emplace(model);
+  if (run.extra_inertia) {
+    extra_.emplace(model.lumped_mass(), model.prescribed(), model.density(), run.fluid_density);
+  }
+  const std::size_t n = static_cast<std::size_t>(model.num_dofs());
+  sent_.assign(n, 0.0);
+  velocity_.assign(n, 0.0);
+  previous_velocity_.assign(n, 0.0);
+  von_mises_.assign(static_cast<std::size_t>(model.num_nodes()), 0.0);
+  jacobian_.assign(static_cast<std::size_t>(model.num_nodes()), 0.0);
+  fields_ = std::make_unique<common::XdmfWriter>(MPI_COMM_SELF, dir.path(), "solid", model.mesh());
+  series_ = std::make_unique<common::QoiWriter>(MPI_COMM_SELF, dir.path() / "solid-qoi.csv",
+                                                series_columns(probes_, model.dim()));
+  write_fields();
+  record();
+}
+
+CoupledSolidLoop::~CoupledSolidLoop() = default;
+
+void CoupledSolidLoop::run() {
+  while (step_ < run_.steps) {
+    step();
+    if (run_.qoi_every > 0 && step_ % run_.qoi_every == 0)
+      record();
+    if (run_.output_every > 0 && step_ % run_.output_every == 0)
+      write_fields();
+    progress_.update(step_, time());
+  }
+  const bool written = run_.output_every > 0 && step_ % run_.output_every == 0;
+  if (step_ > 0 && !written)
+    write_fields();
+  if (root_) {
+    fields_->close();
+    series_.reset();  // closes solid-qoi.csv before the fluid, released by finalize, reads it
+  }
+  progress_.finish(step_, time());
+}
+
+void CoupledSolidLoop::step() {
+  {
+    // Algorithm 1, line 13 of the previous step: x^n and f^n = f_el(d^n) + g^n to the fluid.
+    common::ScopedTimer t(timers_, "coupling send");
+    if (root_) {
+      const auto f = solid_->forces();
+      for (std::size_t i = 0; i < sent_.size(); ++i) {
+        sent_[i] = f[i] + (extra_ ? extra_->force()[i] : 0.0);
+      }
+      coupling_.send(solid_->positions(), sent_);
+    } else {
+      coupling_.send({}, {});
+    }
+  }
+  {
+    // Algorithm 1, line 10: u~^{n+1} = J u^{n+1} at the solid nodes.
+    common::ScopedTimer t(timers_, "coupling receive");
+    coupling_.receive_velocities(velocity_);
+  }
+  check_velocity();
+  advance();
+  ++step_;
+}
+
+void CoupledSolidLoop::check_velocity() {
+  bool ok = true;
+  std::ostringstream why;
+  if (root_) {
+    const int dim = model_.dim();
+    for (std::size_t i = 0; ok && i < velocity_.size(); i += static_cast<std::size_t>(dim)) {
+      double speed2 = 0.0;
+      for (int k = 0; k < dim; ++k) speed2 += velocity_[i + k] * velocity_[i + k];
+      if (!std::isfinite(speed2) || speed2 > run_.max_speed * run_.max_speed) {
+        const std::size_t node = i / dim;
+        const auto x = solid_->positions().subspan(i, dim);
+        why << "step " << step_ + 1 << " (t = " << time() + run_.dt << " s): solid node " << node
+            << " at (" << x[0] << ", " << x[1]
+            << (dim == 3 ? ", " + std::to_string(x[2]) : std::string()) << ") moves at "
+            << std::sqrt(speed2) << " m/s, above coupling.max_speed = " << run_.max_speed
+            << " m/s: the explicit coupling is unstable at dt = " << run_.dt
+            << " s (lower time.dt or coupling.safety); the last good state is in solid.xdmf";
+        ok = false;
+      }
+    }
+  }
+  common::collective_check(comm_, ok, why.str());
+}
+
+void CoupledSolidLoop::advance() {
+  common::ScopedTimer t(timers_, "solid step");
+  bool ok = true;
+  std::string why;
+  if (root_) {
+    try {
+      // Algorithm 1, lines 11-12: d^{n+1} = d^n + dt u~^{n+1}, then f_el(d^{n+1}).
+      solid_->advance(velocity_, run_.dt);
+      if (extra_)
+        extra_->update(velocity_, run_.dt);  // g^{n+1} from a^{n+1}
+      flag_force(sent_);
+      previous_velocity_ = velocity_;
+    } catch (const InvertedElementError& e) {
+      ok = false;
+      why = "step " + std::to_string(step_ + 1) + ": " + e.what() +
+            " (the flag deformed too strongly for this mesh or time step; the state before the "
+            "step is in solid.xdmf)";
+    }
+  }
+  common::collective_check(comm_, ok, why);
+}
+
+void CoupledSolidLoop::flag_force(std::span<const double> sent) {
+  // The flag's part of the body force (fluid/coupled_qoi_table.hpp): -sum f_s + (rho_f/rho_s)
+  // sum m a, with a = (u~^{n+1} - u~^n) / dt on the free unknowns.
+  const int dim = model_.dim();
+  const auto& mass = model_.lumped_mass();
+  const auto& held = model_.prescribed();
+  const double inertia = run_.fluid_density / model_.density();
+  std::fill(flag_force_.begin(), flag_force_.end(), 0.0);
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    const double a = held[i] ? 0.0 : (velocity_[i] - previous_velocity_[i]) / run_.dt;
+    flag_force_[i % dim] += -sent[i] + inertia * mass[i] * a;
+  }
+}
+
+void CoupledSolidLoop::record() {
+  if (!root_)
+    return;
+  common::ScopedTimer t(timers_, "output");
+  const int dim = model_.dim();
+  std::vector<double> row{time()};
+  std::vector<double> value(static_cast<std::size_t>(dim));
+  for (const PointProbe& p : probes_) {
+    p.evaluate(solid_->displacement(), dim, value);
+    row.insert(row.end(), value.begin(), value.end());
+  }
+  row.insert(row.end(), flag_force_.begin(), flag_force_.end());
+  row.push_back(solid_->elastic_energy());
+  series_->write_row(row);
+}
+
+void CoupledSolidLoop::write_fields() {
+  if (!root_)
+    return;
+  common::ScopedTimer t(timers_, "output");
+  model_.nodal_stress_fields(solid_->displacement(), von_mises_, jacobian_);
+  fields_->begin_step(time());
+  fields_->write_node_field("displacement", solid_->displacement(), model_.dim());
+  fields_->write_node_field("velocity", previous_velocity_, model_.dim());
+  fields_->write_node_field("von_mises", von_mises_, 1);
+  fields_->write_node_field("J", jacobian_, 1);
+  fields_->end_step();
+}
+
+}  // namespace fsi::solid
