@@ -1,19 +1,34 @@
-# fsi::fluid — the fluid solver library (src/), and the `fluid` executable (app/main.cpp) in build/bin/.
-file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(_src)
-  add_library(fsi_fluid STATIC ${_src})
-  target_include_directories(fsi_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(fsi_fluid PUBLIC fsi::common fsi::coupler)
-  # Pressure solvers: CHOLMOD (sparse direct, rank 0) and hypre (BoomerAMG + PCG, distributed).
-  target_link_libraries(fsi_fluid PUBLIC fsi_dep::suitesparse fsi_dep::hypre)
+# fsi::fluid — the fluid library and the `fluid` executable (app/main.cpp) in build/bin/.
+#
+# Two static libraries, so that one under construction cannot break the other's build:
+#   fsi_fluid_solver   the Navier–Stokes solver and the standalone program (src/*.cpp)
+#   fsi_fluid_coupled  the fluid side of coupled runs (src/coupled_*.cpp), on top of the solver
+# gathered into the umbrella target fsi::fluid. The standalone `fluid` executable and the fluid
+# tests link fsi_fluid_solver only.
+file(GLOB _all_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(_solver_src ${_all_src})
+list(FILTER _solver_src EXCLUDE REGEX "/coupled_[^/]*\\.cpp$")
+set(_coupled_src ${_all_src})
+list(FILTER _coupled_src INCLUDE REGEX "/coupled_[^/]*\\.cpp$")
+
+add_library(fsi_fluid_solver STATIC ${_solver_src})
+target_include_directories(fsi_fluid_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fsi_fluid_solver PUBLIC fsi::common)
+# Pressure solvers: CHOLMOD (sparse direct, rank 0) and hypre (BoomerAMG + PCG, distributed).
+target_link_libraries(fsi_fluid_solver PUBLIC fsi_dep::suitesparse fsi_dep::hypre)
+
+add_library(fsi_fluid INTERFACE)
+target_link_libraries(fsi_fluid INTERFACE fsi_fluid_solver)
+if(_coupled_src)
+  add_library(fsi_fluid_coupled STATIC ${_coupled_src})
+  target_link_libraries(fsi_fluid_coupled PUBLIC fsi_fluid_solver fsi::coupler)
+  target_link_libraries(fsi_fluid INTERFACE fsi_fluid_coupled)
 else()
-  add_library(fsi_fluid INTERFACE)
-  target_include_directories(fsi_fluid INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(fsi_fluid INTERFACE fsi::common fsi::coupler)
+  target_link_libraries(fsi_fluid INTERFACE fsi::coupler)
 endif()
 add_library(fsi::fluid ALIAS fsi_fluid)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   add_executable(fluid app/main.cpp)
-  target_link_libraries(fluid PRIVATE fsi::fluid)
+  target_link_libraries(fluid PRIVATE fsi_fluid_solver)
 endif()

@@ -10,6 +10,8 @@
 #include "fsi/common/config.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
+#include "fsi/fluid/coupled_fluid_driver.hpp"
+#include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/fluid_program.hpp"
 
 int main(int argc, char** argv) {
@@ -28,8 +30,13 @@ int main(int argc, char** argv) {
     } else {
       fsi::common::log::configure("fluid", MPI_COMM_WORLD, options.log_level);
       fsi::common::log::set_all_ranks(options.log_all_ranks);
-      code = fsi::fluid::run_fluid_program(options, MPI_COMM_WORLD,
-                                           std::vector<std::string>(argv, argv + argc));
+      if (fsi::fluid::config_is_coupled(options.config_file)) {
+        // A `coupling:` block: run with the solid program (coupled_fluid_driver.hpp, fsirun).
+        code = fsi::fluid::run_coupled_fluid(options, std::vector<std::string>(argv, argv + argc));
+      } else {
+        code = fsi::fluid::run_fluid_program(options, MPI_COMM_WORLD,
+                                             std::vector<std::string>(argv, argv + argc));
+      }
     }
   } catch (const fsi::common::Error& e) {
     // User errors are raised on every rank alike (collective checks): rank 0 reports.

@@ -159,7 +159,18 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
           group.nodes.push_back(static_cast<std::int32_t>(a));
         }
       }
-      if (pass == BoundaryType::velocity) {
+      if (pass == BoundaryType::velocity && spec.function) {
+        group.function = spec.function;
+        // The speed bound of analytic data is unknown: sample it at the nodes at t = 0.
+        double speed = 0, u[3];
+        for (std::int32_t a : group.nodes) {
+          spec.function(0.0, m.node(a), u);
+          double u2 = 0;
+          for (int k = 0; k < dim_; ++k) u2 += u[k] * u[k];
+          speed = std::max(speed, std::sqrt(u2));
+        }
+        max_boundary_speed_ = std::max(max_boundary_speed_, common::global_max(mesh.comm, speed));
+      } else if (pass == BoundaryType::velocity) {
         std::vector<double> d;
         if (spec.direction) {
           d = *spec.direction;
@@ -330,6 +341,11 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
 
 void BoundaryState::apply_velocity(double t, std::span<double> u) const {
   for (const auto& group : velocity_groups_) {
+    if (group.function) {
+      for (std::int32_t a : group.nodes)
+        group.function(t, mesh_.local.node(a), u.data() + dim_ * a);
+      continue;
+    }
     if (group.shape.empty()) {
       for (std::int32_t a : group.nodes) {
         for (int k = 0; k < dim_; ++k) u[static_cast<std::size_t>(dim_ * a + k)] = 0.0;

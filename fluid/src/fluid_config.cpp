@@ -333,6 +333,13 @@ FluidConfig read_fluid_config(Block root, const std::filesystem::path& config_fi
                                .one_of({"laplacian", "symmetric"})
                                .or_default("laplacian");
   c.viscous_form = form == "laplacian" ? ViscousForm::laplacian : ViscousForm::symmetric;
+  const std::string convection = f.get<std::string>("convection")
+                                     .doc(
+                                         "emac: the EMAC convective term (seed eq. 7); none: "
+                                         "Stokes flow")
+                                     .one_of({"emac", "none"})
+                                     .or_default("emac");
+  c.convection = convection == "emac" ? ConvectionForm::emac : ConvectionForm::none;
   c.initial_velocity = root.get<std::vector<double>>("initial_velocity")
                            .unit("m/s")
                            .doc("uniform initial velocity (default zero)")

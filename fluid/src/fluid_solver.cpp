@@ -125,7 +125,8 @@ void FluidSolver::assemble_rhs(double t, std::span<const double> u, std::span<do
   {
     Phase p(timers_, "momentum assembly");
     std::fill(b.begin(), b.end(), 0.0);
-    ops_->add_momentum_rhs(u, config_.fluid.kinematic_viscosity, config_.viscous_form, b);
+    ops_->add_momentum_rhs(u, config_.fluid.kinematic_viscosity, config_.viscous_form, b,
+                           config_.convection);
     bcs_->add_outlet_traction(t, config_.fluid.density, b);
   }
   {

@@ -42,11 +42,11 @@ std::array<double, D * D> velocity_gradient(const Cell<D>& e, const double* u) {
   return G;
 }
 
-template <int D>
+template <int D, bool Convect>
 void momentum_rhs(const P1Operators& ops, const double* u, double nu, bool symmetric, double* out) {
   constexpr int nv = D + 1;
-  constexpr double w1 = 1.0 / nv;               // int N_a / |e|
-  constexpr double w2 = 1.0 / (nv * (nv + 1));  // int N_a N_b / |e| (a != b); 2 w2 for a == b
+  [[maybe_unused]] constexpr double w1 = 1.0 / nv;               // int N_a / |e|
+  [[maybe_unused]] constexpr double w2 = 1.0 / (nv * (nv + 1));  // int N_a N_b / |e|, a != b
   for_each_cell<D>(ops, [&](const Cell<D>& e) {
     const auto G = velocity_gradient<D>(e, u);
     double div = 0;
@@ -81,10 +81,15 @@ void momentum_rhs(const P1Operators& ops, const double* u, double nu, bool symme
       for (int i = 0; i < D; ++i) {
         double conv = 0, visc = 0;
         for (int j = 0; j < D; ++j) {
-          conv += S[D * i + j] * v[j];
+          if constexpr (Convect)
+            conv += S[D * i + j] * v[j];
           visc += V[D * i + j] * e.g(a, j);
         }
-        oa[i] -= e.vol * (w2 * conv - w1 * grad_k[i] + visc);
+        if constexpr (Convect) {
+          oa[i] -= e.vol * (w2 * conv - w1 * grad_k[i] + visc);
+        } else {
+          oa[i] -= e.vol * visc;
+        }
       }
     }
   });
@@ -276,14 +281,17 @@ void P1Operators::add_lumped_mass(std::span<double> mass) const {
 }
 
 void P1Operators::add_momentum_rhs(std::span<const double> u, double nu, ViscousForm form,
-                                   std::span<double> out) const {
+                                   std::span<double> out, ConvectionForm convection) const {
   FSI_ASSERT(u.size() == static_cast<std::size_t>(dim_ * num_nodes_) && out.size() == u.size(),
              "momentum sizes");
   const bool symmetric = form == ViscousForm::symmetric;
+  const bool emac = convection == ConvectionForm::emac;
   if (dim_ == 2) {
-    momentum_rhs<2>(*this, u.data(), nu, symmetric, out.data());
+    emac ? momentum_rhs<2, true>(*this, u.data(), nu, symmetric, out.data())
+         : momentum_rhs<2, false>(*this, u.data(), nu, symmetric, out.data());
   } else {
-    momentum_rhs<3>(*this, u.data(), nu, symmetric, out.data());
+    emac ? momentum_rhs<3, true>(*this, u.data(), nu, symmetric, out.data())
+         : momentum_rhs<3, false>(*this, u.data(), nu, symmetric, out.data());
   }
 }
 

@@ -22,6 +22,7 @@
 // conditions of the same kind, the one listed first in the config wins. Velocity Dirichlet and an
 // outlet may share a node (corner of wall and outlet): the velocity is prescribed there and so is
 // Phi.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ enum class VelocityAmplitude {
   flow_rate,  ///< amplitude(t) is the flow rate Q(t) through the tag (m^3/s, m^2/s in 2D)
 };
 
+/// @brief u(t, x) written into u (dim values): an analytic Dirichlet datum.
+using VelocityFunction = std::function<void(double t, const double* x, double* u)>;
+
 /// @brief Name of a boundary type as written in the config ("no_slip", ...).
 const char* boundary_type_name(BoundaryType type);
 
@@ -48,10 +52,13 @@ struct BoundaryConditionSpec {
   // velocity:
   VelocityProfile profile = VelocityProfile::uniform;
   VelocityAmplitude amplitude_kind = VelocityAmplitude::velocity;
-  TimeFunction amplitude =
-      TimeFunction::constant(0.0);  ///< velocity (m/s) or flow rate; pressure (Pa)
-  std::optional<std::vector<double>>
-      direction;      ///< unit vector after reading; absent: inward normal
+  /// velocity (m/s) or flow rate; outlet pressure (Pa)
+  TimeFunction amplitude = TimeFunction::constant(0.0);
+  /// unit vector after reading; absent: the tag's inward normal
+  std::optional<std::vector<double>> direction;
+  /// velocity only, set in code (not from YAML): analytic data u(t, x) that replaces profile,
+  /// amplitude and direction (manufactured solutions, analytic inflows such as Womersley's).
+  VelocityFunction function;
   std::string where;  ///< "file:line:col: boundary_conditions.K" for messages
 };
 

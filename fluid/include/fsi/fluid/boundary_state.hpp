@@ -50,6 +50,7 @@ class BoundaryState {
     std::vector<std::int32_t> nodes;
     std::vector<double> shape;  ///< dim per node: shape(x) * direction * flux scaling; empty: u = 0
     TimeFunction amplitude = TimeFunction::constant(0.0);
+    VelocityFunction function;  ///< when set: u = function(t, x) instead of amplitude * shape
   };
   struct TagGeometry {                 ///< reduced over ranks
     std::vector<double> lower, upper;  ///< bounding box of the tag's nodes

@@ -21,6 +21,7 @@
 #include "fsi/common/config_block.hpp"
 #include "fsi/fluid/boundary_conditions.hpp"
 #include "fsi/fluid/butcher_tableau.hpp"
+#include "fsi/fluid/operator_forms.hpp"
 
 namespace fsi::fluid {
 
@@ -37,10 +38,6 @@ struct FluidProperties {
   double density = 1.0;              ///< rho, kg/m^3
   double kinematic_viscosity = 0.0;  ///< nu, m^2/s
 };
-
-/// @brief Viscous term: nu (grad u, grad v) (seed eq. 6, the do-nothing outlet of the DFG
-/// benchmark) or 2 nu (eps(u), eps(v)) (eq. 1 / 13, traction (2 nu eps(u) - p I) n at outlets).
-enum class ViscousForm { laplacian, symmetric };
 
 struct TimeSettings {
   ButcherTableau tableau;      ///< from time.scheme or time.tableau
@@ -111,6 +108,7 @@ struct FluidConfig {
   MeshSettings mesh;
   FluidProperties fluid;
   ViscousForm viscous_form = ViscousForm::laplacian;
+  ConvectionForm convection = ConvectionForm::emac;
   std::vector<double> initial_velocity;  ///< dim entries (empty: zero)
   std::vector<BoundaryConditionSpec> boundary_conditions;
   TimeSettings time;

@@ -15,10 +15,9 @@
 #include <vector>
 
 #include "fsi/common/mesh.hpp"
+#include "fsi/fluid/operator_forms.hpp"
 
 namespace fsi::fluid {
-
-enum class ViscousForm;
 
 /// @brief A sparse matrix pattern in local node numbering (CSR over local rows), assembled from the
 /// owned cells: rows of ghost nodes hold this rank's partial contributions only.
@@ -52,8 +51,10 @@ class P1Operators {
   /// The kinetic-energy gradient is taken of the P1 interpolant of |u|^2/2, so that it is a
   /// discrete gradient like the pressure's and the solved pressure stays the physical one (see
   /// docs/fluid.md). u must hold valid values on ghost nodes.
+  /// ConvectionForm::none leaves out the convective part (Stokes flow).
   void add_momentum_rhs(std::span<const double> u, double nu, ViscousForm form,
-                        std::span<double> out) const;
+                        std::span<double> out,
+                        ConvectionForm convection = ConvectionForm::emac) const;
 
   /// @brief out += G phi, (G phi)_{a,i} = -(phi_h, d N_a / d x_i) (seed eq. 15).
   void add_gradient(std::span<const double> phi, std::span<double> out) const;
