@@ -16,7 +16,7 @@ std::array<double, 5> TimeStepProposal::packed(bool check) const {
 
 AgreedTimeStep agree_time_step(const TimeStepProposal& mine, coupler::TransportKind transport,
                                bool check) {
-  FSI_ASSERT(mine.stable > 0.0 && mine.safety > 0.0 && mine.safety <= 1.0,
+  FSI_ASSERT(mine.stable > 0.0 && mine.safety > 0.0,
              "stable " << mine.stable << ", safety " << mine.safety);
   FSI_ASSERT(!mine.fixed || (*mine.fixed > 0.0 && std::isfinite(*mine.fixed)),
              "fixed dt " << *mine.fixed);

@@ -14,3 +14,9 @@ fsi_add_gtest(NAME fsi_solid_side SOURCES extra_inertia_test.cpp critical_step_t
               LIBS fsi::solid LABELS unit)
 fsi_add_mpi_gtest(NAME fsi_time_step_agreement SOURCES time_step_agreement_test.cpp
                   LIBS fsi::fluid fsi::solid RANKS 2 LABELS mpi coupling)
+
+# The `fluid` program dispatches to its coupled driver (fluid/app/main.cpp) but fluid/CMakeLists.txt
+# links it with the solver library only; link the coupled part here until that file does.
+if(TARGET fluid AND TARGET fsi_fluid_coupled)
+  target_link_libraries(fluid PRIVATE fsi_fluid_coupled)
+endif()

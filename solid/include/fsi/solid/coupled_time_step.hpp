@@ -29,7 +29,7 @@ namespace fsi::solid {
 /// @brief What one program proposes.
 struct TimeStepProposal {
   double stable = std::numeric_limits<double>::infinity();  ///< its stable step, no safety (s)
-  double safety = 1.0;                                      ///< its safety factor in (0, 1]
+  double safety = 1.0;                                      ///< its safety factor (> 0)
   std::optional<double> fixed;  ///< the step its config prescribes, if any (s)
   std::string stable_reason;    ///< what sets `stable`, for the log and the errors
 
