@@ -1,13 +1,21 @@
 # fsi::coupler — transports (MPMD intercommunicator, MPI port, TCP socket), handshake and protocol,
 # point location, transfer operators J and S = Jᵀ. Linked by both programs (and by third-party solids).
+# Only the common areas the coupler uses (errors/logging, mesh, halo exchange and MPI helpers), so
+# that work in progress elsewhere in common cannot break the coupler or the programs linking it.
+set(_coupler_common fsi_common_parallel fsi_common_mesh fsi_common_util)
 file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(_src)
   add_library(fsi_coupler STATIC ${_src})
   target_include_directories(fsi_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(fsi_coupler PUBLIC fsi::common)
+  target_link_libraries(fsi_coupler PUBLIC ${_coupler_common})
+  # The watchdog guarding MPI_Comm_accept/connect is a thread.
+  find_package(Threads REQUIRED)
+  target_link_libraries(fsi_coupler PRIVATE Threads::Threads)
 else()
   add_library(fsi_coupler INTERFACE)
   target_include_directories(fsi_coupler INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(fsi_coupler INTERFACE fsi::common)
+  target_link_libraries(fsi_coupler INTERFACE ${_coupler_common})
 endif()
 add_library(fsi::coupler ALIAS fsi_coupler)
+
+add_subdirectory(tools)

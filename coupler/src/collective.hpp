@@ -1,27 +1,36 @@
 #pragma once
 // Run a step that may throw on some ranks, then make its outcome collective: every rank throws the
-// same fsi::common::Error when any rank failed (STYLE.md, "MPI discipline"), so no rank is left
-// waiting in a later collective.
+// same error when any rank failed (STYLE.md, "MPI discipline"), so no rank is left waiting in a
+// later collective. The message is the lowest failing rank's; when that failure was the partner's
+// ABORT, every rank throws PartnerStopped (so that nobody echoes it back).
 #include <mpi.h>
 
 #include <string>
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
+#include "link.hpp"
 
 namespace fsi::coupler::detail {
 
+/// @brief Throw on every rank when any rank failed (failure: 0 none, 1 error, 2 partner stopped).
+/// @note Collective over comm.
+void agree_on_failure(MPI_Comm comm, int failure, const std::string& message);
+
 template <class Step>
 void collectively(MPI_Comm comm, Step&& step) {
-  bool ok = true;
+  int failure = 0;
   std::string message;
   try {
     step();
+  } catch (const PartnerStopped& e) {
+    failure = 2;
+    message = e.what();
   } catch (const common::Error& e) {
-    ok = false;
+    failure = 1;
     message = e.what();
   }
-  common::collective_check(comm, ok, message);
+  agree_on_failure(comm, failure, message);
 }
 
 template <class Step>

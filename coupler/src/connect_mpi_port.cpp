@@ -47,10 +47,14 @@ MPI_Comm accept_solid(MPI_Comm comm, const TransportSettings& transport, const D
     FSI_CHECK(rc == MPI_SUCCESS, "MPI_Open_port failed: " << mpi_error_text(rc));
     port_name = name;
     publish_address_file(path, {{"transport", "mpi-port"}, {"port_name", port_name}});
-    FSI_CHECK(wait_for_knock_file(path, deadline),
-              "no solid program connected within "
-                  << deadline.seconds() << " s (transport.connect_timeout): start it with "
-                  << "transport mpi-port and address_file " << path);
+    if (!wait_for_knock_file(path, deadline)) {
+      // Withdraw the address while this process still runs, so no solid connects to it later.
+      remove_address_file(path);
+      MPI_Close_port(port_name.c_str());
+      FSI_FAIL("no solid program connected within "
+               << deadline.seconds() << " s (transport.connect_timeout): start it with "
+               << "transport mpi-port and address_file " << path);
+    }
   });
   Watchdog watchdog(deadline.remaining_ms() / 1000.0 + 10.0,
                     "fluid: MPI_Comm_accept on the coupling port did not return although the solid "

@@ -56,8 +56,16 @@ Connection accept_solids(MPI_Comm comm, const TransportSettings& transport,
           transport.address_file,
           {{"transport", "socket"}, {"host", transport.host}, {"port", std::to_string(my_port)}});
     }
-    first = accept_one(listener, deadline,
-                       "the solid to connect on " + transport.host + ":" + std::to_string(my_port));
+    try {
+      first =
+          accept_one(listener, deadline,
+                     "the solid to connect on " + transport.host + ":" + std::to_string(my_port));
+    } catch (const common::Error&) {
+      // Withdraw the address while this process still runs, so no solid connects to it later.
+      if (!transport.address_file.empty())
+        remove_address_file(transport.address_file);
+      throw;
+    }
     std::int32_t tag = 0;
     const Bytes hello = read_frame(first, tag, deadline, "the solid's CONNECT");
     FSI_CHECK(tag == tag_connect, "coupling socket: the first message of the solid is "

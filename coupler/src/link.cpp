@@ -25,8 +25,10 @@ void Link::throw_partner_abort(int source, std::span<const std::byte> payload) c
   } catch (const common::Error&) {
     reason = "(its ABORT message could not be decoded)";
   }
-  FSI_FAIL("the " << side_name(remote_side()) << " program stopped the coupling ("
-                  << side_name(remote_side()) << " rank " << source << "): " << reason);
+  std::ostringstream os;
+  os << "the " << side_name(remote_side()) << " program stopped the coupling ("
+     << side_name(remote_side()) << " rank " << source << "): " << reason;
+  throw PartnerStopped(os.str());
 }
 
 void Link::throw_timeout(std::span<const int> missing, double timeout,

@@ -37,9 +37,14 @@ MpiLink::~MpiLink() {
     MPI_Comm_disconnect(&intercomm_);
     return;
   }
-  // Error path: never wait for a partner that may be gone.
+  // Error path: never wait for a partner that may be gone. Deliberately leaked (error path only,
+  // the program is about to stop): the buffers of sends still in flight, which MPI may read after
+  // MPI_Request_free; and the intercommunicator itself, because a freed context id can be reused
+  // by the next communicator, which would then receive this link's stale messages (an ABORT the
+  // partner sent after we stopped listening).
+  static auto* in_flight_forever = new std::list<PendingSend>;
   for (auto& s : sends_) MPI_Request_free(&s.request);
-  MPI_Comm_free(&intercomm_);
+  in_flight_forever->splice(in_flight_forever->end(), sends_);
 }
 
 void MpiLink::reap_completed_sends() {

@@ -104,6 +104,31 @@ void SocketLink::progress(int timeout_ms) {
   }
 }
 
+void SocketLink::throw_if_abort_queued() const {
+  for (std::size_t r = 0; r < peers_.size(); ++r) {
+    for (const Message& m : peers_[r].inbox) {
+      if (m.tag == tag_abort)
+        throw_partner_abort(static_cast<int>(r), m.payload);
+    }
+  }
+}
+
+void SocketLink::throw_closed(int rank, const std::string& what) {
+  // The partner's ranks stop one after the other: its rank 0 may still be sending the reason
+  // (ABORT) while another rank's connection is already closed. Give the reason a moment.
+  const Deadline grace(1.0);
+  while (!grace.expired()) {
+    progress(std::min(grace.remaining_ms(), 50));
+    throw_if_abort_queued();
+  }
+  const Peer& peer = peers_[rank];
+  FSI_FAIL("the " << side_name(remote_side()) << " program closed the connection ("
+                  << side_name(remote_side()) << " rank " << rank
+                  << (peer.error ? std::string(": ") + std::strerror(peer.error) : "")
+                  << ") while the " << side_name(local_side()) << " waited for " << what
+                  << ": it has ended or crashed");
+}
+
 std::vector<Message> SocketLink::receive(std::span<const int> sources, double timeout,
                                          const std::string& what) {
   std::vector<Message> result(sources.size());
@@ -111,13 +136,7 @@ std::vector<Message> SocketLink::receive(std::span<const int> sources, double ti
   std::size_t missing = sources.size();
   const Deadline deadline(timeout);
   for (;;) {
-    // An ABORT queued from any partner rank ends the wait.
-    for (std::size_t r = 0; r < peers_.size(); ++r) {
-      for (const Message& m : peers_[r].inbox) {
-        if (m.tag == tag_abort)
-          throw_partner_abort(static_cast<int>(r), m.payload);
-      }
-    }
+    throw_if_abort_queued();  // an ABORT from any partner rank ends the wait
     for (std::size_t i = 0; i < sources.size(); ++i) {
       if (have[i])
         continue;
@@ -128,11 +147,7 @@ std::vector<Message> SocketLink::receive(std::span<const int> sources, double ti
         have[i] = true;
         --missing;
       } else if (peer.closed) {
-        FSI_FAIL("the " << side_name(remote_side()) << " program closed the connection ("
-                        << side_name(remote_side()) << " rank " << sources[i]
-                        << (peer.error ? std::string(": ") + std::strerror(peer.error) : "")
-                        << ") while the " << side_name(local_side()) << " waited for " << what
-                        << ": it has ended or crashed");
+        throw_closed(sources[i], what);
       }
     }
     if (missing == 0)

@@ -38,6 +38,8 @@ class SocketLink final : public Link {
   void read_available(int rank, Peer& peer);
   void write_available(Peer& peer);
   bool sends_pending() const;
+  void throw_if_abort_queued() const;
+  [[noreturn]] void throw_closed(int rank, const std::string& what);
 
   std::vector<Peer> peers_;
 };

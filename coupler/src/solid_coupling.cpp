@@ -9,6 +9,7 @@
 #include "fsi/common/mpi_utils.hpp"
 #include "handshake.hpp"
 #include "link.hpp"
+#include "partner_notice.hpp"
 #include "protocol.hpp"
 
 namespace fsi::coupler {
@@ -186,67 +187,72 @@ void SolidCoupling::send(std::span<const double> positions, std::span<const doub
 }
 
 void SolidCoupling::receive_velocities(std::span<double> velocities) {
-  State& s = *state_;
-  const std::size_t m = s.ids.size();
-  FSI_CHECK(s.sent, "SolidCoupling::receive_velocities without a send() in step " << step_);
-  FSI_CHECK(velocities.size() == m * s.dim, "SolidCoupling::receive_velocities: expected "
-                                                << m * s.dim << " values (" << m << " nodes x "
-                                                << s.dim << "), got " << velocities.size());
-  detail::collectively(participant_.comm(), [&] {
-    const std::string what = "the velocities of step " + std::to_string(step_);
-    const auto messages =
-        participant_.link().receive(s.fluid_ranks, participant_.transport().exchange_timeout, what);
-    std::vector<int> hits(m, 0);
-    for (const detail::Message& msg : messages) {
-      const std::string context = "VELOCITY from fluid rank " + std::to_string(msg.source);
-      FSI_CHECK(msg.tag != detail::tag_bye, "the fluid finalized the coupling after "
-                                                << step_ << " steps while the solid waited for "
-                                                << what);
-      FSI_CHECK(msg.tag == detail::tag_velocity,
-                "coupling: expected VELOCITY, received " << detail::tag_name(msg.tag));
-      const detail::NodeBlock block = detail::decode_velocity(msg.payload, s.dim, context);
-      FSI_CHECK(block.step == step_,
-                context << " is for step " << block.step << ", expected " << step_);
-      for (std::size_t j = 0; j < block.ids.size(); ++j) {
-        const std::int32_t i = s.local_of(block.ids[j]);
-        FSI_CHECK(i >= 0, context << " carries node " << block.ids[j]
-                                  << ", which is not on this solid rank");
-        ++hits[i];
-        std::copy_n(&block.first[s.dim * j], s.dim, &velocities[s.dim * i]);
+  detail::notify_partner_on_error(participant_, [&] {
+    State& s = *state_;
+    const std::size_t m = s.ids.size();
+    FSI_CHECK(s.sent, "SolidCoupling::receive_velocities without a send() in step " << step_);
+    FSI_CHECK(velocities.size() == m * s.dim, "SolidCoupling::receive_velocities: expected "
+                                                  << m * s.dim << " values (" << m << " nodes x "
+                                                  << s.dim << "), got " << velocities.size());
+    detail::collectively(participant_.comm(), [&] {
+      const std::string what = "the velocities of step " + std::to_string(step_);
+      const auto messages = participant_.link().receive(
+          s.fluid_ranks, participant_.transport().exchange_timeout, what);
+      std::vector<int> hits(m, 0);
+      for (const detail::Message& msg : messages) {
+        const std::string context = "VELOCITY from fluid rank " + std::to_string(msg.source);
+        FSI_CHECK(msg.tag != detail::tag_bye, "the fluid finalized the coupling after "
+                                                  << step_ << " steps while the solid waited for "
+                                                  << what);
+        FSI_CHECK(msg.tag == detail::tag_velocity,
+                  "coupling: expected VELOCITY, received " << detail::tag_name(msg.tag));
+        const detail::NodeBlock block = detail::decode_velocity(msg.payload, s.dim, context);
+        FSI_CHECK(block.step == step_,
+                  context << " is for step " << block.step << ", expected " << step_);
+        for (std::size_t j = 0; j < block.ids.size(); ++j) {
+          const std::int32_t i = s.local_of(block.ids[j]);
+          FSI_CHECK(i >= 0, context << " carries node " << block.ids[j]
+                                    << ", which is not on this solid rank");
+          ++hits[i];
+          std::copy_n(&block.first[s.dim * j], s.dim, &velocities[s.dim * i]);
+        }
       }
-    }
-    for (std::size_t i = 0; i < m; ++i) {
-      FSI_CHECK(hits[i] == 1, "coupling: " << s.describe_node(static_cast<std::int32_t>(i))
-                                           << " received " << hits[i]
-                                           << " velocities from the fluid (expected exactly 1)");
-    }
+      for (std::size_t i = 0; i < m; ++i) {
+        FSI_CHECK(hits[i] == 1, "coupling: " << s.describe_node(static_cast<std::int32_t>(i))
+                                             << " received " << hits[i]
+                                             << " velocities from the fluid (expected exactly 1)");
+      }
+    });
+    s.sent = false;
+    ++step_;
   });
-  s.sent = false;
-  ++step_;
 }
 
 void SolidCoupling::finalize() {
-  State& s = *state_;
-  FSI_CHECK(!s.finalized, "SolidCoupling::finalize called twice");
-  FSI_CHECK(!s.sent, "SolidCoupling::finalize between send() and receive_velocities()");
-  detail::Link& link = participant_.link();
-  detail::collectively(participant_.comm(), [&] {
-    for (int f = 0; f < s.num_fluid; ++f) link.send(f, detail::tag_bye, detail::encode_bye(step_));
-    const auto messages =
-        link.receive(s.fluid_ranks, participant_.transport().exchange_timeout, "the fluid's BYE");
-    for (const detail::Message& msg : messages) {
-      FSI_CHECK(msg.tag == detail::tag_bye, "coupling: the solid finalized after "
-                                                << step_ << " steps but fluid rank " << msg.source
-                                                << " sent " << detail::tag_name(msg.tag)
-                                                << " instead of BYE");
-      const std::int64_t steps = detail::decode_bye(msg.payload, "BYE");
-      FSI_CHECK(steps == step_, "coupling: the fluid finalized after "
-                                    << steps << " steps, the solid after " << step_);
-    }
-    link.flush(participant_.transport().exchange_timeout);
+  detail::notify_partner_on_error(participant_, [&] {
+    State& s = *state_;
+    FSI_CHECK(!s.finalized, "SolidCoupling::finalize called twice");
+    FSI_CHECK(!s.sent, "SolidCoupling::finalize between send() and receive_velocities()");
+    detail::Link& link = participant_.link();
+    detail::collectively(participant_.comm(), [&] {
+      for (int f = 0; f < s.num_fluid; ++f)
+        link.send(f, detail::tag_bye, detail::encode_bye(step_));
+      const auto messages =
+          link.receive(s.fluid_ranks, participant_.transport().exchange_timeout, "the fluid's BYE");
+      for (const detail::Message& msg : messages) {
+        FSI_CHECK(msg.tag == detail::tag_bye, "coupling: the solid finalized after "
+                                                  << step_ << " steps but fluid rank " << msg.source
+                                                  << " sent " << detail::tag_name(msg.tag)
+                                                  << " instead of BYE");
+        const std::int64_t steps = detail::decode_bye(msg.payload, "BYE");
+        FSI_CHECK(steps == step_, "coupling: the fluid finalized after "
+                                      << steps << " steps, the solid after " << step_);
+      }
+      link.flush(participant_.transport().exchange_timeout);
+    });
+    link.mark_finished();
+    s.finalized = true;
   });
-  link.mark_finished();
-  s.finalized = true;
 }
 
 }  // namespace fsi::coupler

@@ -32,6 +32,10 @@
 
 namespace fsi::coupler {
 
+namespace detail {
+struct NodeBlock;
+}
+
 /// @brief What the fluid program says about itself in the handshake, and how it locates nodes.
 struct FluidCouplingSettings {
   std::string program_name = "fluid";  ///< shown in error messages on both sides
@@ -117,6 +121,8 @@ class FluidCoupling {
 
  private:
   struct State;
+  void locate(const std::vector<detail::NodeBlock>& blocks);
+
   Participant& participant_;
   const common::DistributedMesh& mesh_;
   std::unique_ptr<State> state_;

@@ -102,11 +102,11 @@ struct LocationSettings {
   double relocate_distance = 1.0;
   OutsidePolicy outside = OutsidePolicy::error;
   /// nearest: largest distance (mesh length units) from a node to the cell it is attributed to.
-  /// The node's barycentric coordinates in that cell are clamped (negative ones set to 0, the rest
-  /// scaled to sum 1), which maps it to a point q of the cell; the distance is |x - q|, the cell
-  /// with the smallest distance wins (ties: smallest global cell index). The weights stay >= 0 and
-  /// sum to 1, so total force is still conserved. Keep it well below the fluid cell size: it is
-  /// meant for nodes that round-off or a small overshoot pushed just outside the fluid mesh.
+  /// The node is mapped to the point q of that cell closest to it and interpolated and spread
+  /// with q's barycentric weights (>= 0, sum 1), so total force is still conserved. The cell with
+  /// the smallest distance |x - q| wins (ties: smallest global cell index). Keep it well below
+  /// the fluid cell size: it is meant for nodes that round-off or a small overshoot pushed just
+  /// outside the fluid mesh.
   double outside_distance = 0.0;
 };
 

@@ -1,0 +1,39 @@
+# Coupling-only tests: fake fields and forces, no physics (issue 5).
+#
+#  coupler_unit           serial: protocol encoding, settings hash, handshake comparison, address
+#                         files.
+#  coupler_locator.npN    point location and the ownership rule on 1-4 ranks, no transport.
+#  coupler_split.fNsM     one MPI job split into N fluid + M solid ranks; every test body runs over
+#                         the three transports (intercommunicator by split, MPI port, TCP socket).
+#  coupler_programs.*     the real multi-program set-ups (MPMD, two mpirun jobs through a port or a
+#                         socket, a solid without MPI, partner killed mid-exchange): run_programs.sh.
+set(_coupler_private ${CMAKE_CURRENT_SOURCE_DIR}/../../coupler/src)
+
+fsi_add_gtest(NAME coupler_unit
+  SOURCES protocol_test.cpp settings_test.cpp address_file_test.cpp
+  LIBS fsi::coupler
+  LABELS unit coupling)
+target_include_directories(coupler_unit PRIVATE ${_coupler_private})
+
+fsi_add_mpi_gtest(NAME coupler_locator SOURCES locator_test.cpp
+  LIBS fsi::coupler fsi_coupler_tools RANKS 1 2 3 4 LABELS mpi coupling)
+target_include_directories(coupler_locator PRIVATE ${_coupler_private})
+
+add_executable(coupler_split coupling_split_test.cpp coupling_consistency_test.cpp
+               coupling_harness.cpp)
+target_link_libraries(coupler_split PRIVATE fsi::coupler fsi_coupler_tools fsi_gtest_mpi_main)
+target_include_directories(coupler_split PRIVATE ${_coupler_private})
+set_target_properties(coupler_split PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+# (fluid ranks, solid ranks): 1-4 fluid, 1-2 solid.
+foreach(pair IN ITEMS "1;1" "2;1" "3;1" "4;1" "1;2" "2;2" "4;2")
+  list(GET pair 0 nf)
+  list(GET pair 1 ns)
+  math(EXPR np "${nf} + ${ns}")
+  set(name coupler_split.f${nf}s${ns})
+  add_test(NAME ${name}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:coupler_split> ${MPIEXEC_POSTFLAGS}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 300 PROCESSORS ${np}
+    ENVIRONMENT "${FSI_MPI_TEST_ENV};FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR};FSI_COUPLER_FLUID_RANKS=${nf};FSI_COUPLER_SOLID_RANKS=${ns}")
+endforeach()
