@@ -136,6 +136,7 @@ class CheckpointReader {
                    std::string_view expected_program);
   CheckpointReader(const CheckpointReader&) = delete;
   CheckpointReader& operator=(const CheckpointReader&) = delete;
+  /// @brief Closes the file (collective), except while unwinding from an exception.
   ~CheckpointReader();
 
   const std::filesystem::path& path() const { return path_; }
@@ -174,6 +175,7 @@ class CheckpointReader {
   double time_ = 0;
   std::int64_t file_ = -1;
   std::vector<std::string> array_names_;
+  int uncaught_at_construction_ = 0;
 };
 
 /// @brief The checkpoints of one program in one directory: "<dir>/<prefix>_<step:08d>.h5".

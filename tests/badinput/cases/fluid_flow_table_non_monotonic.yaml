@@ -1,0 +1,13 @@
+# A flow-rate table whose times go backwards.
+mesh:
+  file: square.msh
+fluid:
+  density: 1
+  kinematic_viscosity: 0.01
+boundary_conditions:
+  - {tag: inlet, type: velocity, flow_rate: {table: flow_non_monotonic.csv}}
+  - {tag: walls, type: no_slip}
+  - {tag: outlet, type: traction_free}
+time:
+  dt: 0.01
+  end_time: 0.02

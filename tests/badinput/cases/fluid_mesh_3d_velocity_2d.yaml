@@ -1,0 +1,14 @@
+# A 3D mesh with a 2D initial velocity.
+mesh:
+  file: cube.msh
+initial_velocity: [1, 0]
+fluid:
+  density: 1
+  kinematic_viscosity: 0.01
+boundary_conditions:
+  - {tag: inlet, type: velocity, value: 1}
+  - {tag: walls, type: no_slip}
+  - {tag: outlet, type: traction_free}
+time:
+  dt: 0.01
+  end_time: 0.02

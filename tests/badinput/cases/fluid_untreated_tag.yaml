@@ -1,0 +1,12 @@
+# A mesh boundary tag (outlet) without any condition.
+mesh:
+  file: square.msh
+fluid:
+  density: 1
+  kinematic_viscosity: 0.01
+boundary_conditions:
+  - {tag: inlet, type: velocity, value: 1}
+  - {tag: walls, type: no_slip}
+time:
+  dt: 0.01
+  end_time: 0.02

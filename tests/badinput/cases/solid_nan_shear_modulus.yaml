@@ -1,0 +1,14 @@
+# A NaN shear modulus.
+mesh:
+  file: bar.msh
+material:
+  law: st_venant_kirchhoff
+  density: 1000
+  mu: .nan
+  lambda: 2.0e6
+body_force: [0, -2]
+boundary_conditions:
+  - {type: fixed, tag: clamped}
+analysis: static
+load_stepping:
+  steps: 1
