@@ -118,6 +118,15 @@ TEST(RunGuard, StopWithoutCheckpointSaysSo) {
   EXPECT_TRUE(contains(message, "no checkpoint was written")) << message;
 }
 
+TEST(ConfigFingerprint, KnownValuesAndSensitivity) {
+  // Reference values of 64-bit FNV-1a: the empty string gives the offset basis; "a" from the
+  // published test vectors.
+  EXPECT_EQ(common::config_fingerprint(""), "fnv1a64:cbf29ce484222325");
+  EXPECT_EQ(common::config_fingerprint("a"), "fnv1a64:af63dc4c8601ec8c");
+  EXPECT_NE(common::config_fingerprint("time: {dt: 1e-3}"),
+            common::config_fingerprint("time: {dt: 2e-3}"));
+}
+
 CheckpointSettings settings_from(const std::string& yaml) {
   const auto doc = common::config::Document::from_string(yaml, "test.yaml");
   return common::config::read(doc, "test", [](common::config::Block& root) {

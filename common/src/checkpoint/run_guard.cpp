@@ -2,6 +2,7 @@
 #include "fsi/common/run_guard.hpp"
 
 #include <array>
+#include <cstdio>
 #include <sstream>
 
 #include "fsi/common/log.hpp"
@@ -9,6 +10,18 @@
 #include "root_broadcast.hpp"
 
 namespace fsi::common {
+
+std::string config_fingerprint(std::string_view text) {
+  // FNV-1a, 64 bit (offset basis and prime from the FNV reference).
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
+  return std::string("fnv1a64:") + hex;
+}
 
 RunGuard::RunGuard(MPI_Comm comm, const CheckpointSettings& settings,
                    const std::filesystem::path& run_directory, CheckpointIdentity identity)

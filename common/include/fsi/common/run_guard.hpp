@@ -54,6 +54,11 @@ struct CheckpointSettings {
 /// (documented at the line that reads each key; absent keys take the defaults above).
 CheckpointSettings read_checkpoint_settings(config::Block block);
 
+/// @brief "fnv1a64:<16 hex digits>" of `text` (the resolved config YAML): a short fingerprint for
+/// CheckpointIdentity::config_hash, to tell on restart whether the config changed. Not a
+/// cryptographic hash: it detects edits, not tampering.
+std::string config_fingerprint(std::string_view text);
+
 /// @brief The error a stopped run ends with: main() may exit with exit_code() (128 + signal, the
 /// shell's convention) instead of 1.
 class RunStopped : public Error {
