@@ -105,27 +105,6 @@ std::filesystem::path default_output_directory(const std::filesystem::path& conf
   return std::filesystem::path("out") / scene;
 }
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  FSI_CHECK(file != nullptr, temporary.string()
-                                 << ": cannot write (" << std::strerror(errno) << ")");
-  const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  // fsync before rename: after a crash the file is either the old one or the complete new one.
-  const bool flushed = std::fflush(file) == 0 && fsync(fileno(file)) == 0;
-  const int saved_errno = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (!(written && flushed && closed)) {
-    std::remove(temporary.c_str());
-    FSI_FAIL(temporary.string() << ": cannot write (" << std::strerror(saved_errno) << ")");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  FSI_CHECK(!ec, path.string() << ": cannot replace with " << temporary.filename().string() << " ("
-                               << ec.message() << ")");
-}
-
 std::string RunDirectory::marker_name(std::string_view program) {
   return std::string(program) + ".run.yaml";
 }

@@ -20,15 +20,13 @@
 #include <utility>
 #include <vector>
 
+#include "fsi/common/atomic_file.hpp"  // write_file_atomically
+
 namespace fsi::common {
 
 /// @brief `out/<scene>` relative to the working directory, where <scene> is the name of the folder
 ///        holding `config_file` (configs/dfg-2d-1/fluid.yaml -> out/dfg-2d-1); "out/run" if none.
 std::filesystem::path default_output_directory(const std::filesystem::path& config_file);
-
-/// @brief Write `content` to `path` atomically: write `path`.tmp, flush, rename over `path`.
-///        Readers never see a half-written file. Throws Error naming the path on failure.
-void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
 /// @brief A created (or knowingly reused) output directory.
 class RunDirectory {
