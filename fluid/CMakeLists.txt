@@ -3,8 +3,9 @@
 # Two static libraries, so that one under construction cannot break the other's build:
 #   fsi_fluid_solver   the Navier–Stokes solver and the standalone program (src/*.cpp)
 #   fsi_fluid_coupled  the fluid side of coupled runs (src/coupled_*.cpp), on top of the solver
-# gathered into the umbrella target fsi::fluid. The standalone `fluid` executable and the fluid
-# tests link fsi_fluid_solver only.
+# gathered into the umbrella target fsi::fluid (which the `fluid` executable links: its main()
+# dispatches configs with a `coupling:` block to the coupled driver). The fluid tests link
+# fsi_fluid_solver only.
 file(GLOB _all_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 set(_solver_src ${_all_src})
 list(FILTER _solver_src EXCLUDE REGEX "/coupled_[^/]*\\.cpp$")
@@ -30,5 +31,6 @@ add_library(fsi::fluid ALIAS fsi_fluid)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   add_executable(fluid app/main.cpp)
-  target_link_libraries(fluid PRIVATE fsi_fluid_solver)
+  # The coupled dispatch in main() (a `coupling:` block runs coupled_fluid_driver) needs fsi::fluid.
+  target_link_libraries(fluid PRIVATE fsi::fluid)
 endif()

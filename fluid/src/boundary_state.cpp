@@ -143,6 +143,16 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
     }
   }
 
+  // Every boundary tag of the mesh needs a condition: a tag left out would be natural for the
+  // velocity (traction-free) and for Phi (no outlet) at once, which no physical boundary is.
+  for (const auto& [name, id] : m.boundary_tags) {
+    (void)id;
+    FSI_CHECK(seen.count(name) > 0,
+              m.source << ": boundary tag '" << name << "' has no condition in boundary_conditions "
+                       << "(add {tag: " << name << ", type: no_slip | velocity | slip | "
+                       << "traction_free | pressure})");
+  }
+
   // Velocity Dirichlet: no_slip first, then velocity, each in config order; a node keeps the first.
   for (BoundaryType pass : {BoundaryType::no_slip, BoundaryType::velocity}) {
     for (const auto& spec : specs) {

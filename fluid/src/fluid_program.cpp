@@ -58,13 +58,16 @@ void log_step_limit(const char* what, const StepLimit& limit, const ButcherTable
        limit.worst_node, ", x = (", where.str(), "))");
 }
 
-double choose_dt(const FluidSolver& solver, const TimeSettings& time, double remaining) {
+// The step is never shortened to land on end_time: the steady state of the full-pressure
+// projection depends on dt (docs/fluid.md), so a short last step would change the final forces.
+// The run ends at the first step at or past end_time.
+double choose_dt(const FluidSolver& solver, const TimeSettings& time) {
   if (time.dt)
     return *time.dt;
   double dt = time.safety * solver.stable_step().combined;
   if (time.dt_max > 0)
     dt = std::min(dt, time.dt_max);
-  return std::min(dt, remaining);
+  return dt;
 }
 
 }  // namespace
@@ -153,7 +156,7 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   while (!done()) {
     {
       common::ScopedTimer t(timers, "time step");
-      const double dt = choose_dt(solver, config.time, t_end - solver.time());
+      const double dt = choose_dt(solver, config.time);
       solver.step(dt);
       dt_min = std::min(dt_min, dt);
       dt_max = std::max(dt_max, dt);

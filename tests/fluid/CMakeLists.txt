@@ -10,3 +10,5 @@ fsi_add_mpi_gtest(NAME fluid_convergence SOURCES test_convergence.cpp LIBS fsi_f
                   RANKS 1 LABELS unit)
 fsi_add_gtest(NAME fluid_p1_operators SOURCES test_p1_operators.cpp LIBS fsi_fluid_test_support
               LABELS unit)
+fsi_add_mpi_gtest(NAME fluid_rank_agreement SOURCES test_rank_agreement.cpp
+                  LIBS fsi_fluid_test_support RANKS 1 2 4 LABELS mpi)
