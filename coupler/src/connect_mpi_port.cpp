@@ -13,6 +13,7 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
 #include "mpi_link.hpp"
+#include "process_watch.hpp"
 #include "watchdog.hpp"
 
 namespace fsi::coupler::detail {
@@ -110,7 +111,9 @@ Connection connect_mpi_port(MPI_Comm world, Side side, const TransportSettings& 
   const MPI_Comm intercomm = side == Side::fluid ? accept_solid(c.comm, transport, deadline)
                                                  : connect_to_fluid(c.comm, transport, deadline);
   MPI_Comm_set_errhandler(c.comm, MPI_ERRORS_ARE_FATAL);
-  c.link = std::make_unique<MpiLink>(intercomm, side);
+  auto link = std::make_unique<MpiLink>(intercomm, side);
+  link->watch_partner_processes(exchange_processes(c.comm, *link, transport.connect_timeout));
+  c.link = std::move(link);
   return c;
 }
 

@@ -1,6 +1,7 @@
 // Link over an MPI intercommunicator (mpi_link.hpp).
 #include "mpi_link.hpp"
 
+#include <chrono>
 #include <limits>
 
 #include "deadline.hpp"
@@ -90,7 +91,12 @@ std::vector<Message> MpiLink::receive(std::span<const int> sources, double timeo
   std::size_t missing = sources.size();
   const Deadline deadline(timeout);
   Backoff backoff;
+  auto next_liveness_check = Deadline::Clock::now();
   while (missing > 0) {
+    if (!partner_processes_.empty() && Deadline::Clock::now() >= next_liveness_check) {
+      check_partner_processes(what);
+      next_liveness_check = Deadline::Clock::now() + std::chrono::milliseconds(500);
+    }
     // An ABORT from any partner rank ends the wait, also from a rank we are not waiting for.
     int flag = 0;
     MPI_Message handle;
@@ -131,6 +137,16 @@ std::vector<Message> MpiLink::receive(std::span<const int> sources, double timeo
       backoff.pause();
   }
   return result;
+}
+
+void MpiLink::check_partner_processes(const std::string& what) const {
+  for (std::size_t r = 0; r < partner_processes_.size(); ++r) {
+    const ProcessId& p = partner_processes_[r];
+    FSI_CHECK(!process_gone(p), "the " << side_name(remote_side()) << " program's rank " << r
+                                       << " (pid " << p.pid << " on " << p.host
+                                       << ") has ended while the " << side_name(local_side())
+                                       << " waited for " << what << ": it crashed or was killed");
+  }
 }
 
 void MpiLink::flush(double timeout) {

@@ -8,6 +8,7 @@
 #include <list>
 
 #include "link.hpp"
+#include "process_watch.hpp"
 
 namespace fsi::coupler::detail {
 
@@ -24,17 +25,26 @@ class MpiLink final : public Link {
   void flush(double timeout) override;
   bool try_flush(double timeout) noexcept override;
 
+  /// @brief Watch these partner processes while waiting (index = partner rank; see
+  /// process_watch.hpp): a vanished one ends the wait with an error.
+  void watch_partner_processes(std::vector<ProcessId> processes) {
+    partner_processes_ = std::move(processes);
+  }
+
  private:
   struct PendingSend {
     MPI_Request request = MPI_REQUEST_NULL;
     Bytes payload;
   };
   void reap_completed_sends();
+  void check_partner_processes(const std::string& what) const;
   Message receive_matched(MPI_Message& handle, const MPI_Status& status);
 
   MPI_Comm intercomm_;
   int remote_size_ = 0;
-  std::list<PendingSend> sends_;  // std::list: the buffers must not move while in flight
+  std::list<PendingSend> sends_;
+  std::vector<ProcessId>
+      partner_processes_;  // std::list: the buffers must not move while in flight
 };
 
 }  // namespace fsi::coupler::detail

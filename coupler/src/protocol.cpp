@@ -25,6 +25,7 @@ const char* tag_name(int tag) {
     case tag_connect: return "CONNECT";
     case tag_endpoints: return "ENDPOINTS";
     case tag_ident: return "IDENT";
+    case tag_processes: return "PROCESSES";
     case tag_hello: return "HELLO";
     case tag_boxes: return "BOXES";
     case tag_step: return "STEP";

@@ -19,6 +19,7 @@ enum Tag : std::int32_t {
   tag_connect = 1,    ///< TCP only: solid rank 0 -> fluid rank 0, first frame
   tag_endpoints = 2,  ///< TCP only: fluid rank 0 -> solid rank 0, the fluid ranks' addresses
   tag_ident = 3,      ///< TCP only: solid rank s -> fluid rank f, first frame of a further link
+  tag_processes = 4,  ///< MPI ports only: rank 0 <-> rank 0, host and pid of every rank
   tag_hello = 10,     ///< handshake, between rank 0 of each side, both directions
   tag_boxes = 11,     ///< fluid rank 0 -> solid rank 0, once: every fluid rank's bounding box
   tag_step = 20,      ///< every solid rank -> every fluid rank, once per step

@@ -24,16 +24,38 @@ add_executable(coupler_split coupling_split_test.cpp coupling_consistency_test.c
 target_link_libraries(coupler_split PRIVATE fsi::coupler fsi_coupler_tools fsi_gtest_mpi_main)
 target_include_directories(coupler_split PRIVATE ${_coupler_private})
 set_target_properties(coupler_split PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-# (fluid ranks, solid ranks): 1-4 fluid, 1-2 solid.
+# (fluid ranks, solid ranks): 1-4 fluid, 1-2 solid. Each job runs one group of tests (a few
+# seconds each): the transport-independent checks, then the shared bodies once per transport.
+set(_groups consistency split mpi_port socket)
+set(_filter_consistency "CouplingConsistency.*")
+set(_filter_split "Transports/Coupling.*/split")
+set(_filter_mpi_port "Transports/Coupling.*/mpi_port")
+set(_filter_socket "Transports/Coupling.*/socket")
 foreach(pair IN ITEMS "1;1" "2;1" "3;1" "4;1" "1;2" "2;2" "4;2")
   list(GET pair 0 nf)
   list(GET pair 1 ns)
   math(EXPR np "${nf} + ${ns}")
-  set(name coupler_split.f${nf}s${ns})
+  foreach(group IN LISTS _groups)
+    set(name coupler_split.f${nf}s${ns}.${group})
+    add_test(NAME ${name}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                     ${MPIEXEC_PREFLAGS} $<TARGET_FILE:coupler_split> ${MPIEXEC_POSTFLAGS}
+                     --gtest_filter=${_filter_${group}}
+             WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+    set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 120 PROCESSORS ${np}
+      ENVIRONMENT "${FSI_MPI_TEST_ENV};FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR};FSI_COUPLER_FLUID_RANKS=${nf};FSI_COUPLER_SOLID_RANKS=${ns}")
+  endforeach()
+endforeach()
+
+# Program-level tests: two programs for real (run_programs.sh lists the cases).
+foreach(case IN ITEMS transports solid-ranks prescribed killed-mpmd exits-mpmd killed-port
+                      exits-port killed-socket exits-socket aborts-socket hangs-socket
+                      no-partner-mpmd stale-port)
+  set(name coupler_programs.${case})
   add_test(NAME ${name}
-           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
-                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:coupler_split> ${MPIEXEC_POSTFLAGS}
-           WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 300 PROCESSORS ${np}
-    ENVIRONMENT "${FSI_MPI_TEST_ENV};FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR};FSI_COUPLER_FLUID_RANKS=${nf};FSI_COUPLER_SOLID_RANKS=${ns}")
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_programs.sh ${case}
+                   $<TARGET_FILE_DIR:fakefluid> ${CMAKE_CURRENT_BINARY_DIR}/programs/${case}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 120 PROCESSORS 3)
+  fsi_set_mpi_env(${name})
 endforeach()
