@@ -3,6 +3,7 @@
 fsi_add_mpi_gtest(NAME checkpoint_test
                   SOURCES checkpoint_roundtrip_test.cpp checkpoint_rank_count_test.cpp
                           checkpoint_series_test.cpp checkpoint_refusal_test.cpp run_guard_test.cpp
+                          restart_workflow_test.cpp
                   LIBS fsi_common_checkpoint fsi_common_parallel
                   RANKS 1 2 3
                   LABELS mpi)
