@@ -16,9 +16,15 @@ foreach(_line IN LISTS _lines)
   foreach(_i RANGE 1 6)
     string(STRIP "${CMAKE_MATCH_${_i}}" _field${_i})
   endforeach()
-  if(NOT TARGET ${_field2})
-    message(FATAL_ERROR "tests/badinput/catalogue.txt: case ${_field1}: no program target "
+  if(NOT _field2 MATCHES "^(fluid|solid)$")
+    message(FATAL_ERROR "tests/badinput/catalogue.txt: case ${_field1}: unknown program "
                         "'${_field2}' (expected fluid or solid)")
+  endif()
+  if(NOT TARGET ${_field2})
+    # A program not built in this tree (its sources not there yet) cannot be tested: say so loudly
+    # at configure time rather than failing the whole configure.
+    message(WARNING "tests/badinput: case ${_field1} skipped: program '${_field2}' is not built")
+    continue()
   endif()
   if(_field1 IN_LIST _registered)
     message(FATAL_ERROR "tests/badinput/catalogue.txt: case ${_field1} is listed twice")
