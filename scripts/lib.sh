@@ -39,9 +39,9 @@ fsi_install_packages() {
 
 fsi_build() {
   local type=${FSI_BUILD_TYPE:-Release}
-  if [ ! -f "$FSI_BUILD/CMakeCache.txt" ]; then
-    cmake -S "$FSI_ROOT" -B "$FSI_BUILD" -DCMAKE_BUILD_TYPE="$type" ${FSI_CMAKE_ARGS:-}
-  fi
+  # Configure every time: cheap when nothing changed, and it repairs a tree whose last configure
+  # failed (a CMakeCache.txt without a Makefile).
+  cmake -S "$FSI_ROOT" -B "$FSI_BUILD" -DCMAKE_BUILD_TYPE="$type" ${FSI_CMAKE_ARGS:-} >/dev/null
   cmake --build "$FSI_BUILD" -j "${FSI_JOBS:-2}"
 }
 
