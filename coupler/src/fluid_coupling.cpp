@@ -112,6 +112,11 @@ FluidCoupling::FluidCoupling(Participant& participant, const common::Distributed
   FSI_CHECK(settings.location.barycentric_tolerance >= 0 &&
                 settings.location.relocate_distance >= 0 && settings.location.outside_distance >= 0,
             "fluid coupling: location tolerances must be >= 0");
+  int same_group = MPI_UNEQUAL;
+  MPI_Comm_compare(mesh.comm, participant.comm(), &same_group);
+  FSI_CHECK(same_group != MPI_UNEQUAL,
+            "fluid coupling: the mesh is distributed over another communicator than the "
+            "participant's (distribute the fluid mesh over participant.comm())");
   State& s = *state_;
   s.dim = mesh.local.dim;
   s.location = settings.location;

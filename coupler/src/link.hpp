@@ -57,8 +57,8 @@ class Link {
   /// @brief Best effort: like flush, never throws; false when messages are still pending.
   virtual bool try_flush(double timeout) noexcept = 0;
 
-  /// @brief Called after both sides exchanged BYE: the partner may now close without that being an
-  /// error. Transports release their resources in the destructor.
+  /// @brief Called by both programs after they exchanged BYE: the partner may now close without
+  /// that being an error. MPI links disconnect here (collective with the partner).
   virtual void mark_finished() { finished_ = true; }
 
   Side local_side() const { return local_side_; }

@@ -30,22 +30,25 @@ MpiLink::MpiLink(MPI_Comm intercomm, Side local_side)
 MpiLink::~MpiLink() {
   int finalized = 0;
   MPI_Finalized(&finalized);
-  if (finalized)
+  if (finalized || intercomm_ == MPI_COMM_NULL)
     return;
-  if (finished() && try_flush(5.0)) {
-    // Both sides said BYE: disconnect properly (needed before MPI_Finalize for port-connected
-    // jobs).
-    MPI_Comm_disconnect(&intercomm_);
-    return;
-  }
-  // Error path: never wait for a partner that may be gone. Deliberately leaked (error path only,
-  // the program is about to stop): the buffers of sends still in flight, which MPI may read after
-  // MPI_Request_free; and the intercommunicator itself, because a freed context id can be reused
-  // by the next communicator, which would then receive this link's stale messages (an ABORT the
-  // partner sent after we stopped listening).
+  // Error path (a clean end disconnects in mark_finished): never wait for a partner that may be
+  // gone. Deliberately leaked, as the program is about to stop: the buffers of sends still in
+  // flight, which MPI may read after MPI_Request_free; and the intercommunicator itself, because a
+  // freed context id can be reused by the next communicator, which would then receive this link's
+  // stale messages (an ABORT the partner sent after we stopped listening).
   static auto* in_flight_forever = new std::list<PendingSend>;
   for (auto& s : sends_) MPI_Request_free(&s.request);
   in_flight_forever->splice(in_flight_forever->end(), sends_);
+}
+
+void MpiLink::mark_finished() {
+  Link::mark_finished();
+  // Both programs are in finalize() after their BYEs: disconnect together now (needed before
+  // MPI_Finalize for port-connected jobs), rather than in a destructor that the partner may reach
+  // much later or never.
+  flush(5.0);
+  MPI_Comm_disconnect(&intercomm_);
 }
 
 void MpiLink::reap_completed_sends() {
@@ -58,6 +61,7 @@ void MpiLink::reap_completed_sends() {
 
 void MpiLink::send(int dest, int tag, Bytes payload) {
   FSI_ASSERT(dest >= 0 && dest < remote_size_, "partner rank " << dest);
+  FSI_CHECK(intercomm_ != MPI_COMM_NULL, "the coupling link is already closed (after finalize)");
   FSI_CHECK(payload.size() <= static_cast<std::size_t>(std::numeric_limits<int>::max()),
             "coupling message " << tag_name(tag) << " of " << payload.size()
                                 << " bytes exceeds MPI's 2^31-1 byte count");
@@ -86,6 +90,7 @@ Message MpiLink::receive_matched(MPI_Message& handle, const MPI_Status& status) 
 
 std::vector<Message> MpiLink::receive(std::span<const int> sources, double timeout,
                                       const std::string& what) {
+  FSI_CHECK(intercomm_ != MPI_COMM_NULL, "the coupling link is already closed (after finalize)");
   std::vector<Message> result(sources.size());
   std::vector<bool> have(sources.size(), false);
   std::size_t missing = sources.size();

@@ -24,6 +24,8 @@ class MpiLink final : public Link {
                                const std::string& what) override;
   void flush(double timeout) override;
   bool try_flush(double timeout) noexcept override;
+  /// Disconnects from the partner (collective with the partner's own mark_finished).
+  void mark_finished() override;
 
   /// @brief Watch these partner processes while waiting (index = partner rank; see
   /// process_watch.hpp): a vanished one ends the wait with an error.

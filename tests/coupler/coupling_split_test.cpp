@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "box_mesh.hpp"
@@ -74,6 +75,16 @@ std::vector<std::int64_t> solid_ids(std::int64_t n) {
   return ids;
 }
 
+// Measured figures for docs/validation.md: printed by world rank 0 (the worst over the run is the
+// largest value printed for a quantity).
+void report(const char* quantity, int dim, double value) {
+  if (world().rank == 0) {
+    std::printf("[ measured ] %s%s: %.3g (fluid %d, solid %d ranks)\n", quantity,
+                dim == 2 ? " 2D" : (dim == 3 ? " 3D" : ""), value, world().num_fluid,
+                world().num_solid);
+  }
+}
+
 class Coupling : public testing::TestWithParam<TransportKind> {
  protected:
   TransportSettings transport(double timeout = 30.0) const {
@@ -106,6 +117,7 @@ void expect_linear_field_exact(const RunResult& r, int dim, const RunOptions& o)
     // P1 reproduces linear fields exactly; round-off in barycentric coordinates and the sum of
     // dim+1 terms of size |u| <= 4 costs a few ulps.
     EXPECT_LE(worst, 64 * eps) << "step " << step << " of " << o.steps;
+    report("linear field, max |u~ - u(x)| / eps", dim, worst / eps);
   }
 }
 
@@ -133,6 +145,8 @@ void expect_adjointness(const RunResult& r) {
     // <J u, f> = <u, J^T f>: the same products N_b(x_A) u_b . f_A summed in two orders, so they
     // agree to round-off relative to sum_A |u~_A| |f_A|.
     EXPECT_NEAR(r.ju_f[step], r.u_jtf[step], 64 * eps * r.scale[step]) << "step " << step;
+    report("adjoint, |<Ju,f> - <u,J^T f>| / (eps sum |u~||f|)", 0,
+           std::abs(r.ju_f[step] - r.u_jtf[step]) / (eps * r.scale[step]));
   }
 }
 
@@ -174,6 +188,8 @@ TEST_P(Coupling, SpreadingConservesTotalForceAndIsTheAdjoint) {
         // re-added in another order: round-off of the order of eps times the sum of |f|.
         EXPECT_NEAR(fluid_total[k], solid_total[k], 16 * eps * magnitude)
             << "dim " << dim << " step " << step << " component " << k;
+        report("total force, |sum F - sum f| / (eps sum |f|)", dim,
+               std::abs(fluid_total[k] - solid_total[k]) / (eps * magnitude));
       }
     }
     expect_adjointness(r);
