@@ -29,6 +29,15 @@ bool is_outlet_type(BoundaryType t) {
   return t == BoundaryType::traction_free || t == BoundaryType::pressure;
 }
 
+void check_tag_exists(const common::Mesh& m, const std::string& tag, const std::string& where) {
+  if (m.boundary_tags.count(tag) > 0)
+    return;
+  std::string names;
+  for (const auto& [name, id] : m.boundary_tags) names += (names.empty() ? "" : ", ") + name;
+  FSI_FAIL(where << ": boundary tag '" << tag << "' is not in the mesh " << m.source
+                 << " (it has: " << (names.empty() ? std::string("none") : names) << ")");
+}
+
 }  // namespace
 
 const char* boundary_type_name(BoundaryType type) {
@@ -75,16 +84,7 @@ std::vector<double> BoundaryState::facet_normal(std::int32_t f) const {
 std::vector<char> BoundaryState::tag_node_mask(const std::string& tag,
                                                const std::string& where) const {
   const common::Mesh& m = mesh_.local;
-  FSI_CHECK(
-      m.boundary_tags.count(tag) > 0, where << ": boundary tag '" << tag << "' is not in the mesh "
-                                            << m.source << " (it has: " <<
-                                          [&] {
-                                            std::string names;
-                                            for (const auto& [name, id] : m.boundary_tags)
-                                              names += (names.empty() ? "" : ", ") + name;
-                                            return names.empty() ? std::string("none") : names;
-                                          }()
-                                            << ")");
+  check_tag_exists(m, tag, where);
   std::vector<double> flag(static_cast<std::size_t>(m.num_nodes()), 0.0);
   for (std::int32_t a : m.boundary_nodes(tag)) flag[static_cast<std::size_t>(a)] = 1.0;
   halo_.reverse_sum(flag, 1);  // owners learn about facets that bound other ranks' cells
@@ -136,6 +136,7 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
   for (const auto& spec : specs) {
     FSI_CHECK(seen.insert(spec.tag).second,
               spec.where << ": boundary tag '" << spec.tag << "' has two conditions");
+    check_tag_exists(m, spec.tag, spec.where);
     if (spec.direction) {
       FSI_CHECK(spec.direction->size() == static_cast<std::size_t>(dim_),
                 spec.where << ".direction: " << spec.direction->size() << " components, expected "

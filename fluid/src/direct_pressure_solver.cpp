@@ -13,7 +13,8 @@ namespace {
 
 class DirectPressureSolver final : public PressureSolver {
  public:
-  explicit DirectPressureSolver(const DistributedCsr& a) : comm_(a.comm), num_rows_(a.num_rows) {
+  DirectPressureSolver(const DistributedCsr& a, bool supernodal)
+      : comm_(a.comm), num_rows_(a.num_rows), supernodal_(supernodal) {
     const auto t0 = std::chrono::steady_clock::now();
     rank_ = common::comm_rank(comm_);
     const int size = common::comm_size(comm_);
@@ -45,6 +46,9 @@ class DirectPressureSolver final : public PressureSolver {
     if (rank_ == 0) {
       cholmod_start(&common_);
       started_ = true;
+      // Factored once, solved thousands of times: the simplicial solve has less overhead per solve
+      // (measured 2x faster on the 2D DFG meshes, docs/performance.md); supernodal factors faster.
+      common_.supernodal = supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
       // CSR of a symmetric matrix is the CSC of the same matrix; stype = 1 uses its upper part.
       matrix_ = cholmod_allocate_sparse(n, n, total_nnz, 1, 1, 1, CHOLMOD_REAL, &common_);
       auto* p = static_cast<int*>(matrix_->p);
@@ -85,26 +89,31 @@ class DirectPressureSolver final : public PressureSolver {
     MPI_Gatherv(b.data(), num_rows_, MPI_DOUBLE, rhs, row_counts_.data(), row_displs_.data(),
                 MPI_DOUBLE, 0, comm_);
     double residual = 0;
-    bool finite = true;
-    cholmod_dense* solution = nullptr;
     if (rank_ == 0) {
-      solution = cholmod_solve(CHOLMOD_A, factor_, rhs_, &common_);
-      residual = relative_residual(solution);
-      finite = std::isfinite(residual);
+      // solve2 reuses the solution and its workspaces: no allocation per solve.
+      cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_, nullptr, &work_y_, &work_e_,
+                     &common_);
+      // The residual costs one sparse product: checked every kResidualEvery solves (and the
+      // first), which is enough to catch a factorisation gone wrong without paying it each time.
+      if (stats_.solves % kResidualEvery == 0)
+        residual = relative_residual(solution_);
     }
-    MPI_Scatterv(rank_ == 0 ? solution->x : nullptr, row_counts_.data(), row_displs_.data(),
+    MPI_Scatterv(rank_ == 0 ? solution_->x : nullptr, row_counts_.data(), row_displs_.data(),
                  MPI_DOUBLE, x.data(), num_rows_, MPI_DOUBLE, 0, comm_);
-    if (solution)
-      cholmod_free_dense(&solution, &common_);
-    MPI_Bcast(&residual, 1, MPI_DOUBLE, 0, comm_);
-    common::collective_check(comm_, finite || rank_ != 0,
-                             "the direct pressure solve produced non-finite values");
+    if (stats_.solves % kResidualEvery == 0) {
+      MPI_Bcast(&residual, 1, MPI_DOUBLE, 0, comm_);
+      common::collective_check(comm_, std::isfinite(residual),
+                               "the direct pressure solve produced non-finite values");
+      stats_.last_relative_residual = residual;
+      stats_.max_relative_residual = std::max(stats_.max_relative_residual, residual);
+    }
     ++stats_.solves;
-    stats_.last_relative_residual = residual;
-    stats_.max_relative_residual = std::max(stats_.max_relative_residual, residual);
   }
 
-  std::string description() const override { return "direct (CHOLMOD Cholesky on rank 0)"; }
+  std::string description() const override {
+    return std::string("direct (CHOLMOD ") + (supernodal_ ? "supernodal" : "simplicial") +
+           " Cholesky on rank 0)";
+  }
 
  private:
   static std::vector<int> displacements(const std::vector<int>& counts) {
@@ -127,18 +136,24 @@ class DirectPressureSolver final : public PressureSolver {
   MPI_Comm comm_;
   int rank_ = 0;
   int num_rows_ = 0;
+  bool supernodal_ = false;
   std::vector<int> row_counts_, row_displs_;
   cholmod_common common_{};
   bool started_ = false;
   cholmod_sparse* matrix_ = nullptr;
   cholmod_factor* factor_ = nullptr;
   cholmod_dense* rhs_ = nullptr;
+  cholmod_dense* solution_ = nullptr;
+  cholmod_dense* work_y_ = nullptr;
+  cholmod_dense* work_e_ = nullptr;
+  static constexpr std::int64_t kResidualEvery = 100;
 };
 
 }  // namespace
 
-std::unique_ptr<PressureSolver> make_direct_pressure_solver(const DistributedCsr& matrix) {
-  return std::make_unique<DirectPressureSolver>(matrix);
+std::unique_ptr<PressureSolver> make_direct_pressure_solver(const DistributedCsr& matrix,
+                                                            bool supernodal) {
+  return std::make_unique<DirectPressureSolver>(matrix, supernodal);
 }
 
 }  // namespace fsi::fluid

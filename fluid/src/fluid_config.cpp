@@ -217,6 +217,11 @@ PressureSolverSettings read_pressure(Block p) {
                                .one_of({"direct", "amg_cg"})
                                .or_default("direct");
   s.type = type == "direct" ? PressureSolverType::direct : PressureSolverType::amg_cg;
+  s.supernodal = p.get<bool>("supernodal")
+                     .doc(
+                         "direct: CHOLMOD's supernodal factor (faster set-up, slower solves on "
+                         "small meshes) instead of the simplicial one")
+                     .or_default(false);
   s.tolerance = p.get<double>("tolerance")
                     .doc("amg_cg: relative residual ||r||/||b||")
                     .positive()

@@ -8,7 +8,7 @@ namespace fsi::fluid {
 std::unique_ptr<PressureSolver> make_pressure_solver(const PressureSolverSettings& settings,
                                                      const DistributedCsr& matrix) {
   if (settings.type == PressureSolverType::direct)
-    return make_direct_pressure_solver(matrix);
+    return make_direct_pressure_solver(matrix, settings.supernodal);
   return make_amg_cg_pressure_solver(matrix, settings.tolerance, settings.max_iterations,
                                      settings.log_every_solve);
 }

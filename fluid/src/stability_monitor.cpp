@@ -79,7 +79,7 @@ void StabilityMonitor::check(const FluidSolver& solver) const {
     os << "kinetic energy " << ke
        << " exceeds stability.max_kinetic_energy = " << max_kinetic_energy_;
   }
-  os << " at node " << static_cast<std::int64_t>(info[0]) << " (x = ";
+  os << " at node " << static_cast<std::int64_t>(info[0]) << ", x = (";
   for (int k = 0; k < d; ++k) os << (k ? ", " : "") << info[k + 1];
   os << ")";
   if (!non_finite)

@@ -12,3 +12,21 @@ fsi_add_gtest(NAME fluid_p1_operators SOURCES test_p1_operators.cpp LIBS fsi_flu
               LABELS unit)
 fsi_add_mpi_gtest(NAME fluid_rank_agreement SOURCES test_rank_agreement.cpp
                   LIBS fsi_fluid_test_support RANKS 1 2 4 LABELS mpi)
+fsi_add_mpi_gtest(NAME fluid_bad_input SOURCES test_bad_input.cpp LIBS fsi_fluid_test_support
+                  RANKS 1 LABELS unit)
+fsi_add_mpi_gtest(NAME fluid_stability SOURCES test_stability.cpp LIBS fsi_fluid_test_support
+                  RANKS 1 LABELS unit)
+
+# Program-level tests: the fluid executable on real scenes (tests/fluid/program_tests.sh).
+foreach(np 1 2)
+  add_test(NAME fluid_program_unstable.np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/program_tests.sh unstable $<TARGET_FILE:fluid> ${np})
+  fsi_set_mpi_env(fluid_program_unstable.np${np})
+  set_tests_properties(fluid_program_unstable.np${np} PROPERTIES LABELS "unit" PROCESSORS ${np}
+                       TIMEOUT 120)
+  add_test(NAME fluid_regression_dfg_2d_1.np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/program_tests.sh regression $<TARGET_FILE:fluid> ${np})
+  fsi_set_mpi_env(fluid_regression_dfg_2d_1.np${np})
+  set_tests_properties(fluid_regression_dfg_2d_1.np${np} PROPERTIES LABELS "regression"
+                       PROCESSORS ${np} TIMEOUT 300)
+endforeach()

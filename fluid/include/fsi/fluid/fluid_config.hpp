@@ -52,6 +52,7 @@ enum class PressureSolverType { direct, amg_cg };
 
 struct PressureSolverSettings {
   PressureSolverType type = PressureSolverType::direct;
+  bool supernodal = false;       ///< direct: CHOLMOD supernodal instead of simplicial factor
   double tolerance = 1e-10;      ///< amg_cg: relative residual ||r|| / ||b||
   int max_iterations = 500;      ///< amg_cg
   bool log_every_solve = false;  ///< amg_cg: log iterations and residual of every solve

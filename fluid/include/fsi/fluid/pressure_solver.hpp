@@ -63,8 +63,11 @@ class PressureSolver {
 };
 
 /// @brief Sparse Cholesky (CHOLMOD) of the whole matrix on rank 0, factored once; each solve
-/// gathers b to rank 0 and scatters x back. @note Collective.
-std::unique_ptr<PressureSolver> make_direct_pressure_solver(const DistributedCsr& matrix);
+/// gathers b to rank 0 and scatters x back. supernodal: CHOLMOD's supernodal factor (faster to
+/// factor, slower to solve on small 2D meshes) instead of the simplicial one. The residual
+/// ||b - A x|| / ||b|| is checked on the first solve and every 100th. @note Collective.
+std::unique_ptr<PressureSolver> make_direct_pressure_solver(const DistributedCsr& matrix,
+                                                            bool supernodal = false);
 
 /// @brief hypre PCG preconditioned by BoomerAMG, distributed over the rows' owners (IJ interface),
 /// set up once; warm-started from x. @note Collective.
