@@ -32,7 +32,9 @@ LinearSolverKind parse_linear_solver(const std::string& name, const std::string&
 }
 
 struct LinearSolver::Impl {
-  LinearSolverKind kind;
+  LinearSolverKind kind;    ///< what was asked for
+  LinearSolverKind active;  ///< what holds the current factorisation
+  bool warned = false;      ///< the CHOLMOD fallback was reported
   std::optional<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>> cholmod;
   std::optional<Eigen::UmfPackLU<SparseMatrix>> umfpack;
   std::optional<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>> sparse_lu;
@@ -54,17 +56,49 @@ struct LinearSolver::Impl {
     sparse_lu.reset();
     analysed_nonzeros = -1;
   }
+  /// LL^T; false when the matrix is not positive definite.
+  bool factor_cholmod(const SparseMatrix& K) {
+    if (!cholmod) {
+      cholmod.emplace();
+      cholmod->cholmod().print = 0;  // failures are reported by us, once
+      cholmod->analyzePattern(K);
+    }
+    cholmod->factorize(K);
+    return cholmod->info() == Eigen::Success;
+  }
+  void factor_umfpack(const SparseMatrix& K) {
+    if (!umfpack) {
+      umfpack.emplace();
+      umfpack->analyzePattern(K);
+    }
+    umfpack->factorize(K);
+    FSI_CHECK(umfpack->info() == Eigen::Success,
+              "linear solver: UMFPACK could not factor the "
+                  << K.rows() << " x " << K.cols()
+                  << " tangent (singular matrix: is the solid held against rigid motion?)");
+  }
+  void factor_sparse_lu(const SparseMatrix& K) {
+    if (!sparse_lu) {
+      sparse_lu.emplace();
+      sparse_lu->analyzePattern(K);
+    }
+    sparse_lu->factorize(K);
+    FSI_CHECK(
+        sparse_lu->info() == Eigen::Success,
+        "linear solver: SparseLU could not factor the tangent: " << sparse_lu->lastErrorMessage());
+  }
 };
 
 LinearSolver::LinearSolver(LinearSolverKind kind) : impl_(std::make_unique<Impl>()) {
   impl_->kind = kind;
+  impl_->active = kind;
 }
 LinearSolver::~LinearSolver() = default;
 LinearSolver::LinearSolver(LinearSolver&&) noexcept = default;
 LinearSolver& LinearSolver::operator=(LinearSolver&&) noexcept = default;
 
 LinearSolverKind LinearSolver::kind() const {
-  return impl_->kind;
+  return impl_->active;
 }
 
 void LinearSolver::factor(const SparseMatrix& K) {
@@ -73,44 +107,31 @@ void LinearSolver::factor(const SparseMatrix& K) {
   if (!s.same_pattern(K)) {
     s.reset();
   }
-  const bool analyse = s.analysed_nonzeros < 0;
-  if (s.kind == LinearSolverKind::cholmod) {
-    if (analyse) {
-      s.cholmod.emplace();
-      s.cholmod->analyzePattern(K);
-    }
-    s.cholmod->factorize(K);
-    if (s.cholmod->info() == Eigen::Success) {
-      s.remember_pattern(K);
-      return;
-    }
-    fsi::common::log::warning(
-        "linear solver: CHOLMOD found the matrix not positive definite (past a limit point, or "
-        "an unsymmetric load); switching to UMFPACK LU for the rest of the run");
-    s.reset();
-    s.kind = LinearSolverKind::umfpack;
-    factor(K);
-    return;
-  }
-  if (s.kind == LinearSolverKind::umfpack) {
-    if (analyse) {
-      s.umfpack.emplace();
-      s.umfpack->analyzePattern(K);
-    }
-    s.umfpack->factorize(K);
-    FSI_CHECK(s.umfpack->info() == Eigen::Success, "linear solver: UMFPACK could not factor the "
-                                                       << K.rows() << " x " << K.cols()
-                                                       << " tangent (singular matrix: is the "
-                                                          "solid held against rigid motion?)");
-  } else {
-    if (analyse) {
-      s.sparse_lu.emplace();
-      s.sparse_lu->analyzePattern(K);
-    }
-    s.sparse_lu->factorize(K);
-    FSI_CHECK(s.sparse_lu->info() == Eigen::Success,
-              "linear solver: SparseLU could not factor the tangent: "
-                  << s.sparse_lu->lastErrorMessage());
+  switch (s.kind) {
+    case LinearSolverKind::cholmod:
+      // Positive definite in the usual case; an indefinite tangent (an iterate past a limit point,
+      // compression) is factored by LU this time, and CHOLMOD is tried again next time.
+      if (s.factor_cholmod(K)) {
+        s.active = LinearSolverKind::cholmod;
+        break;
+      }
+      if (!s.warned) {
+        fsi::common::log::warning(
+            "linear solver: a tangent is not positive definite (an iterate past a limit point or "
+            "in compression); factoring such tangents with UMFPACK LU");
+        s.warned = true;
+      }
+      s.factor_umfpack(K);
+      s.active = LinearSolverKind::umfpack;
+      break;
+    case LinearSolverKind::umfpack:
+      s.factor_umfpack(K);
+      s.active = LinearSolverKind::umfpack;
+      break;
+    case LinearSolverKind::sparse_lu:
+      s.factor_sparse_lu(K);
+      s.active = LinearSolverKind::sparse_lu;
+      break;
   }
   s.remember_pattern(K);
 }
@@ -122,7 +143,7 @@ void LinearSolver::solve(std::span<const double> b, std::span<double> x) {
              "sizes " << b.size() << ", " << x.size());
   const Eigen::Map<const Eigen::VectorXd> bv(b.data(), static_cast<Eigen::Index>(b.size()));
   Eigen::Map<Eigen::VectorXd> xv(x.data(), static_cast<Eigen::Index>(x.size()));
-  switch (s.kind) {
+  switch (s.active) {
     case LinearSolverKind::cholmod: xv = s.cholmod->solve(bv); break;
     case LinearSolverKind::umfpack: xv = s.umfpack->solve(bv); break;
     case LinearSolverKind::sparse_lu: xv = s.sparse_lu->solve(bv); break;

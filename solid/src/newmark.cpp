@@ -86,9 +86,13 @@ const NewtonReport& NewmarkIntegrator::step(double dt) {
   const std::size_t n = d_.size();
   const auto& prescribed = model_.prescribed();
 
-  // Predictor: constant acceleration; prescribed unknowns stay at their values.
+  // Predictor: constant velocity, d_n + dt v_n; prescribed unknowns stay at their values. Not the
+  // constant-acceleration d_n + dt v_n + dt^2/2 a_n: the undamped trapezoidal rule leaves the
+  // accelerations of the unresolved stiff modes (omega dt >> 1) oscillating with amplitude ~
+  // omega^2 |d|, and extrapolating them threw Newton off until an iterate inverted an element
+  // (tests/solid/test_dynamics.cpp, the 1000-step energy test).
   for (std::size_t k = 0; k < n; ++k) {
-    d_next_[k] = prescribed[k] ? d_[k] : d_[k] + dt * v_[k] + 0.5 * dt * dt * a_[k];
+    d_next_[k] = prescribed[k] ? d_[k] : d_[k] + dt * v_[k];
   }
   // a_n+1(d) from eq. 42 solved for a_n+1.
   auto acceleration = [&](std::span<const double> d, std::size_t k) {

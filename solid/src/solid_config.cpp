@@ -86,6 +86,7 @@ void read_material(Block b, SolidConfig& c) {
     c.lame = LameParameters::from_young_poisson(1.0, 0.3, "reference");
     return;
   }
+  b.finish();  // a misspelt constant ("poison") is reported as such, before the pair rules
   const int pairs = (young || poisson ? 1 : 0) + (mu || lambda ? 1 : 0) + (shear || bulk ? 1 : 0);
   b.check(pairs == 1, "law",
           "needs exactly one pair of elastic constants: young + poisson, mu + lambda, or "

@@ -27,13 +27,15 @@ StaticReport solve_static(const SolidModel& model, const LoadSteppingSettings& s
   SparseMatrix K = model.make_matrix();
   StaticReport report;
 
+  // The increment is nominal / 2^level: a failed step raises the level (up to max_cuts), two easy
+  // steps in a row lower it again.
   const double nominal = 1.0 / stepping.steps;
-  double increment = nominal;
-  double factor = 0.0;
-  int cuts_in_a_row = 0;
+  int level = 0;
   int easy_steps = 0;
+  double factor = 0.0;
   std::vector<double> trial(d.begin(), d.end());
   while (factor < 1.0 - 1e-12) {
+    const double increment = std::ldexp(nominal, -level);
     const double target = std::min(1.0, factor + increment);
     std::copy(d.begin(), d.end(), trial.begin());
     model.apply_prescribed(target, trial);
@@ -45,30 +47,27 @@ StaticReport solve_static(const SolidModel& model, const LoadSteppingSettings& s
                                            model.length_scale(), solver, K, label.str());
     report.newton_iterations += step.iterations;
     if (!step.converged) {
-      FSI_CHECK(cuts_in_a_row < stepping.max_cuts, "static solve stopped at load factor "
-                                                       << factor << ": the step to " << target
-                                                       << " failed after " << cuts_in_a_row
-                                                       << " halvings: " << step.failure);
-      fsi::common::log::info("load step to ", target, " failed (", step.failure,
-                             "); halving the increment to ", 0.5 * increment);
-      increment *= 0.5;
-      ++cuts_in_a_row;
+      FSI_CHECK(level < stepping.max_cuts, "static solve stopped at load factor "
+                                               << factor << ": the step to " << target
+                                               << " failed after " << level
+                                               << " halvings: " << step.failure);
+      ++level;
       ++report.cuts;
       easy_steps = 0;
+      fsi::common::log::info("load step to ", target, " failed (", step.failure,
+                             "); halving the increment to ", std::ldexp(nominal, -level));
       continue;
     }
     std::copy(trial.begin(), trial.end(), d.begin());
     factor = target;
     ++report.load_steps;
-    cuts_in_a_row = 0;
     fsi::common::log::info("load factor ", factor, ": converged in ", step.iterations,
                            " Newton iterations, |r| = ", step.residual_norms.back());
     if (on_step) {
       on_step(report.load_steps, factor, d, step);
     }
-    // Grow back towards the nominal increment after two easy steps in a row.
-    if (step.iterations <= newton.max_iterations / 2 && ++easy_steps >= 2 && increment < nominal) {
-      increment = std::min(nominal, 2.0 * increment);
+    if (level > 0 && step.iterations <= newton.max_iterations / 2 && ++easy_steps >= 2) {
+      --level;
       easy_steps = 0;
     }
   }

@@ -43,7 +43,7 @@ class LinearSolver {
   /// @brief x = K^-1 b with the last factored K. b and x may not alias.
   void solve(std::span<const double> b, std::span<double> x);
 
-  /// The back-end in use (after a CHOLMOD fallback this is umfpack).
+  /// The back-end that holds the last factorisation (umfpack after a CHOLMOD fallback).
   LinearSolverKind kind() const;
 
  private:

@@ -3,7 +3,8 @@
 //   d_n+1 = d_n + dt v_n + dt^2 [(1/2 - beta) a_n + beta a_n+1]            (eq. 42)
 //   v_n+1 = v_n + dt [(1 - gamma) a_n + gamma a_n+1]                        (eq. 43)
 //   M a_n+1 + f_int(d_n+1) = f_ext(d_n+1)                                   (eq. 41)
-// solved for d_n+1 by Newton with the effective tangent K_T + M / (beta dt^2). With the default
+// solved for d_n+1 by Newton with the effective tangent K_T + M / (beta dt^2), from the predictor
+// d_n + dt v_n (newmark.cpp says why not the constant-acceleration one). With the default
 // beta = 1/4, gamma = 1/2 (trapezoidal rule) the scheme is second order, unconditionally stable and
 // without numerical damping; gamma > 1/2 damps high frequencies (then beta >= (gamma + 1/2)^2 / 4).
 #include <span>

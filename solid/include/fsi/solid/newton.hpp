@@ -24,7 +24,7 @@ struct NewtonSettings {
   int max_iterations = 20;
   double residual_tolerance = 1e-9;            ///< relative to the first residual
   double absolute_residual_tolerance = 1e-13;  ///< relative to the model's force scale
-  double increment_tolerance = 1e-10;          ///< relative to the model's length scale
+  double increment_tolerance = 1e-8;           ///< relative to the model's length scale
   double divergence_factor = 1e8;              ///< |r| / |r_0| above this is divergence
   bool verbose = false;                        ///< log each iteration at info level
 };

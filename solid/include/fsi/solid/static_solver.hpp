@@ -17,7 +17,7 @@ namespace fsi::solid {
 /// @brief Load stepping settings (YAML block `load_stepping`).
 struct LoadSteppingSettings {
   int steps = 1;     ///< equal load increments to reach lambda = 1
-  int max_cuts = 6;  ///< halvings of one increment before giving up
+  int max_cuts = 6;  ///< most halvings of the nominal increment
 };
 
 /// @brief Called after each converged load step with the load factor and that step's report.

@@ -1,0 +1,60 @@
+// solid CONFIG.yaml [--set KEY=VALUE]... [--output DIR] [--force] [--help]
+// The hyperelastic solid program (solid_run.hpp). The only place that catches user errors.
+#include <mpi.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "fsi/common/cli.hpp"
+#include "fsi/common/config.hpp"
+#include "fsi/common/error.hpp"
+#include "fsi/common/log.hpp"
+#include "fsi/solid/solid_run.hpp"
+
+namespace {
+
+constexpr const char* kDescription =
+    "Total-Lagrangian hyperelastic solid (St Venant-Kirchhoff or Neo-Hookean) on quadratic "
+    "triangles (plane strain) or tetrahedra (seed section 2.2): static equilibrium by load "
+    "stepping, or implicit Newmark dynamics, both with Newton-Raphson on the consistent tangent. "
+    "Writes solid.xdmf (displacement, velocity, von Mises stress, J), qoi.csv and summary.yaml "
+    "into the output directory (default out/<scene>). Runs on any number of MPI ranks (the "
+    "solid is replicated; rank 0 writes).";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int code = 0;
+  try {
+    const auto options = fsi::common::cli::parse(argc, argv);
+    if (options.help) {
+      if (rank == 0) {
+        std::cout << fsi::common::cli::help_text("solid", kDescription);
+      }
+    } else if (options.print_config_reference) {
+      if (rank == 0) {
+        std::cout << fsi::common::config::reference_markdown({fsi::solid::solid_config_schema()});
+      }
+    } else {
+      fsi::common::log::configure("solid", MPI_COMM_WORLD, options.log_level);
+      fsi::common::log::set_all_ranks(options.log_all_ranks);
+      code = fsi::solid::run_solid(options, std::vector<std::string>(argv, argv + argc),
+                                   MPI_COMM_WORLD);
+    }
+  } catch (const fsi::common::Error& e) {
+    // User errors and failed steps are raised on every rank alike (the solid is replicated).
+    if (rank == 0) {
+      std::cerr << "solid: error: " << e.what() << std::endl;
+    }
+    code = 1;
+  } catch (const std::exception& e) {
+    std::cerr << "solid: internal error on rank " << rank << ": " << e.what() << std::endl;
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  MPI_Finalize();
+  return code;
+}
