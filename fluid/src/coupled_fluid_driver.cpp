@@ -151,9 +151,9 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   cs.shared = shared_settings(agreed.dt, configs.fluid, configs.coupled.transport.kind);
   cs.location = configs.coupled.location;
   coupler::FluidCoupling coupling(me, mesh, cs);
-  common::log::info("coupled with ", coupling.num_solid_nodes(), " solid nodes; ",
-                    static_cast<long long>(configs.fluid.time.end_time / agreed.dt + 0.5),
-                    " steps to t = ", configs.fluid.time.end_time, " s");
+  common::log::info("coupled with ", coupling.num_solid_nodes(),
+                    " solid nodes; the solid decides the number of steps (to t = ",
+                    configs.fluid.time.end_time, " s)");
 
   CoupledFluidLoop loop(solver, coupling, configs.coupled, agreed.dt, configs.fluid.time.end_time,
                         run, timers);

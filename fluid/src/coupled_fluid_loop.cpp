@@ -12,10 +12,15 @@
 namespace fsi::fluid {
 namespace {
 
-std::vector<ForceSettings> body_force_settings(const CoupledFluidSettings& s) {
+/// Drag along e_x, lift along e_y, as Turek & Hron define them.
+std::vector<ForceSettings> body_force_settings(const CoupledFluidSettings& s, int dim) {
   ForceSettings f;
   f.name = "body";
   f.boundaries = s.body_boundaries;
+  f.drag_direction.assign(static_cast<std::size_t>(dim), 0.0);
+  f.lift_direction.assign(static_cast<std::size_t>(dim), 0.0);
+  f.drag_direction[0] = 1.0;
+  f.lift_direction[1] = 1.0;
   return {f};
 }
 
@@ -45,7 +50,7 @@ CoupledFluidLoop::CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& 
               {"time", "body_drag", "body_lift", "kinetic_energy"}),
       progress_(solver.mesh().comm, {.label = "fluid", .t_start = 0.0, .t_end = end_time}) {
   if (!settings.body_boundaries.empty()) {
-    const auto forces = body_force_settings(settings);
+    const auto forces = body_force_settings(settings, solver.dim());
     body_.emplace(solver.mesh(), solver.boundary_state(), forces, solver.config().fluid.density);
     solver_.request_reaction(body_->mask());
   }

@@ -53,11 +53,19 @@ QoiTable read_qoi_table(const std::filesystem::path& file) {
   QoiTable table;
   table.file = file;
   std::string line;
-  FSI_CHECK(std::getline(in, line), file.string() << ":1: empty file (expected a header row)");
+  std::size_t line_number = 0;
+  bool header = false;
+  while (!header && std::getline(in, line)) {
+    ++line_number;
+    header = !trimmed(line).empty() && line.front() != '#';
+  }
+  FSI_CHECK(header,
+            file.string() << ":" << line_number + 1 << ": empty file (expected a header row)");
   for (const auto& name : split_csv_line(line)) table.names.push_back(trimmed(name));
   table.columns.resize(table.names.size());
-  for (std::size_t line_number = 2; std::getline(in, line); ++line_number) {
-    if (trimmed(line).empty())
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (trimmed(line).empty() || line.front() == '#')
       continue;
     const auto fields = split_csv_line(line);
     FSI_CHECK(fields.size() == table.names.size(),

@@ -47,7 +47,7 @@ CriticalStep critical_step(const SolidModel& model, double effective_density) {
   FSI_CHECK(mesh.num_cells() > 0, mesh.source << ": the solid mesh has no cells");
   const LameParameters& lame = model.material().lame();
   CriticalStep out;
-  out.wave_speed = std::sqrt((lame.lambda + 2.0 * lame.mu) / effective_density);
+  out.wave_speed = std::sqrt(lame.mu / effective_density);
   out.min_size = std::numeric_limits<double>::infinity();
   for (std::int32_t c = 0; c < mesh.num_cells(); ++c) {
     const double h = smallest_altitude(mesh, c);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -134,7 +135,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   const CriticalStep critical = critical_step(model, rho_eff);
   std::ostringstream reason;
   reason << "critical step h_min / c = " << critical.min_size << " m / " << critical.wave_speed
-         << " m/s at cell " << critical.cell << " (dilatational wave speed at rho = " << rho_eff
+         << " m/s at cell " << critical.cell << " (shear wave speed at rho = " << rho_eff
          << " kg/m^3)";
   common::log::info("solid: ", model.num_nodes(), " nodes, ", model.num_cells(), " ",
                     common::cell_type_name(mesh.cell_type), " cells, rho_s = ", model.density(),
@@ -157,7 +158,8 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   CoupledSolidRunSettings rs;
   rs.dt = agreed.dt;
   rs.steps = number_of_steps(c.solid.time, agreed.dt);
-  rs.max_speed = c.coupled.max_speed > 0.0 ? c.coupled.max_speed : critical.wave_speed;
+  rs.max_speed =
+      c.coupled.max_speed > 0.0 ? c.coupled.max_speed : std::numeric_limits<double>::infinity();
   rs.fluid_density = c.coupled.fluid_density;
   rs.extra_inertia = c.coupled.extra_inertia;
   rs.output_every = c.solid.output.every;

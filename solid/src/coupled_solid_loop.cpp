@@ -120,8 +120,8 @@ void CoupledSolidLoop::check_velocity() {
         why << "step " << step_ + 1 << " (t = " << time() + run_.dt << " s): solid node " << node
             << " at (" << x[0] << ", " << x[1]
             << (dim == 3 ? ", " + std::to_string(x[2]) : std::string()) << ") moves at "
-            << std::sqrt(speed2) << " m/s, above coupling.max_speed = " << run_.max_speed
-            << " m/s: the explicit coupling is unstable at dt = " << run_.dt
+            << std::sqrt(speed2) << " m/s (bound: coupling.max_speed = " << run_.max_speed << ")"
+            << ": the explicit coupling is unstable at dt = " << run_.dt
             << " s (lower time.dt or coupling.safety); the last good state is in solid.xdmf";
         ok = false;
       }
@@ -144,9 +144,14 @@ void CoupledSolidLoop::advance() {
       previous_velocity_ = velocity_;
     } catch (const InvertedElementError& e) {
       ok = false;
-      why = "step " + std::to_string(step_ + 1) + ": " + e.what() +
-            " (the flag deformed too strongly for this mesh or time step; the state before the "
-            "step is in solid.xdmf)";
+      std::ostringstream os;
+      os << "step " << step_ + 1 << " (t = " << time() + run_.dt << " s): " << e.what()
+         << ". Either the solid really deforms this much (refine its mesh), or the explicit "
+            "coupling is unstable at dt = "
+         << run_.dt
+         << " s (lower time.dt or coupling.safety); the last good state is in "
+            "solid.xdmf";
+      why = os.str();
     }
   }
   common::collective_check(comm_, ok, why);

@@ -20,3 +20,37 @@ fsi_add_mpi_gtest(NAME fsi_time_step_agreement SOURCES time_step_agreement_test.
 if(TARGET fluid AND TARGET fsi_fluid_coupled)
   target_link_libraries(fluid PRIVATE fsi_fluid_coupled)
 endif()
+
+# Whole coupled runs through fsirun (fsi_program_test.cpp): one ctest test per case, each with the
+# Open MPI environment of the harness. The regression names carry the fluid rank count.
+add_executable(fsi_program_test fsi_program_test.cpp)
+target_link_libraries(fsi_program_test PRIVATE fsi::fluid GTest::gtest GTest::gtest_main)
+set_target_properties(fsi_program_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+if(TARGET fluid AND TARGET solid)
+  add_dependencies(fsi_program_test fluid solid)
+endif()
+set(_fsi_program_cases
+    "fsi_regression.np1|FsiRegression.TipAfter500StepsOnOneFluidRank|regression,coupling"
+    "fsi_regression.np2|FsiRegression.TipAfter500StepsOnTwoFluidRanks|regression,coupling"
+    "fsi_stability.dt_above_critical|FsiStability.StepAboveTheCriticalStepIsRefusedBeforeTheFirstStep|coupling"
+    "fsi_stability.dt_above_critical_unchecked|FsiStability.UncheckedStepAboveTheCriticalStepStopsWithADiagnosisNotNaN|coupling"
+    "fsi_stability.soft_flag|FsiStability.TenTimesSofterFlagRunsWithTheAutomaticStep|coupling"
+    "fsi_stability.stiff_flag|FsiStability.TenTimesStifferFlagRunsWithTheAutomaticStep|coupling"
+    "fsi_stability.density_ratio_0.5|FsiStability.LighterFlagHalfTheFluidDensity|coupling"
+    "fsi_stability.density_ratio_2|FsiStability.DenserFlagTwiceTheFluidDensity|coupling"
+    "fsi_stability.density_ratio_10|FsiStability.DenserFlagTenTimesTheFluidDensity|coupling"
+    "fsi_stability.strong_deformation|FsiStability.StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCell|coupling"
+    "fsirun.mpmd_command|Fsirun.ComposesTheMpmdCommandOfACoupledScene|unit"
+    "fsirun.alone|Fsirun.RunsAOneProgramSceneAlone|unit"
+    "fsirun.unknown_scene|Fsirun.RefusesAnUnknownSceneListingTheKnownOnes|unit")
+foreach(_case IN LISTS _fsi_program_cases)
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _filter)
+  list(GET _parts 2 _labels)
+  string(REPLACE "," ";" _labels "${_labels}")
+  add_test(NAME ${_name} COMMAND fsi_program_test --gtest_filter=${_filter}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set_tests_properties(${_name} PROPERTIES LABELS "${_labels}" TIMEOUT 600 PROCESSORS 2)
+  fsi_set_mpi_env(${_name})
+endforeach()

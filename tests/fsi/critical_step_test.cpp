@@ -26,19 +26,19 @@ fsi::common::Mesh two_triangles() {
   return m;
 }
 
-TEST(CriticalStep, IsTheSmallestAltitudeOverTheDilatationalWaveSpeed) {
+TEST(CriticalStep, IsTheSmallestAltitudeOverTheShearWaveSpeed) {
   const auto mesh = two_triangles();
   const auto lame = fsi::solid::LameParameters::from_young_poisson(5.6e6, 0.4, "test");
   const fsi::solid::Material material(fsi::solid::MaterialLaw::st_venant_kirchhoff, lame);
   const fsi::solid::SolidModel model(mesh, material, 1000.0, {}, /*allow_floating=*/true);
   const auto step = fsi::solid::critical_step(model, 1000.0);
-  // FSI3's flag: mu = 2e6, lambda = 8e6, so c = sqrt(12e6 / 1000) = 109.54 m/s.
-  EXPECT_NEAR(step.wave_speed, std::sqrt(12e6 / 1000.0), 1e-9);
+  // FSI3's flag: mu = 2e6 Pa, so c = sqrt(2e6 / 1000) = 44.72 m/s.
+  EXPECT_NEAR(step.wave_speed, std::sqrt(2e6 / 1000.0), 1e-12);
   EXPECT_NEAR(step.min_size, 0.1, 1e-14);
   EXPECT_EQ(step.cell, 1);
   EXPECT_NEAR(step.centroid[0], 0.5, 1e-15);
   EXPECT_NEAR(step.centroid[1], -0.1 / 3.0, 1e-15);
-  EXPECT_NEAR(step.dt, 0.1 / std::sqrt(12e6 / 1000.0), 1e-15);
+  EXPECT_NEAR(step.dt, 0.1 / std::sqrt(2e6 / 1000.0), 1e-15);
   // A lighter effective density (rho_eff = min(rho_s, rho_f)) makes waves faster, the step smaller.
   EXPECT_NEAR(fsi::solid::critical_step(model, 500.0).dt, step.dt / std::sqrt(2.0), 1e-15);
 }

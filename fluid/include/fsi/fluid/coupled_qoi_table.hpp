@@ -32,8 +32,9 @@ struct QoiTable {
 };
 
 /// @brief Read a CSV written by common's QoiWriter (header row, then numbers; "nan"/"inf"
-/// accepted). Throws fsi::common::Error naming file:line for a missing file, a row of the wrong
-/// length or a field that is not a number.
+/// accepted; lines starting with '#' are comments, e.g. in stored references). Throws
+/// fsi::common::Error naming file:line for a missing file, a row of the wrong length or a field
+/// that is not a number.
 QoiTable read_qoi_table(const std::filesystem::path& file);
 
 /// @brief y sampled at t, interpolated linearly onto `at` (values outside [t.front(), t.back()]

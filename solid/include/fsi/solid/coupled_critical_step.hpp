@@ -4,17 +4,20 @@
 // force acts on the next fluid step. For elastic waves this is the symplectic Euler scheme, stable
 // while dt < 2 / omega_max; the usual bound is the time an elastic wave takes to cross the
 // smallest element,
-//   dt_crit = h_min / c,   c = sqrt((lambda + 2 mu) / rho_eff)   (dilatational wave speed),
+//   dt_crit = h_min / c,   c = sqrt(mu / rho_eff)   (the shear wave speed),
 // with h_min the smallest altitude over the solid's cells (vertex simplex: 2 area / longest edge in
 // 2D, 3 volume / largest face in 3D) and rho_eff the density that carries the fastest modes: the
 // smaller of rho_s and rho_f (the fluid carries rho_f at once, the relaxed extra inertia of
 // coupled_extra_inertia.hpp follows only slowly).
 //
-// Why the dilatational speed although the fluid projection removes most of the divergence: the P1
-// projection with the stabilising Laplacian (seed eq. 24) leaves a small divergence at the solid's
-// scale, and the bound must hold for it. For a St Venant-Kirchhoff or Neo-Hookean solid the
-// initial tangent moduli are lambda and mu; large strains stiffen the solid in compression, which
-// the safety factor of the coupled run covers (default 0.5).
+// Why the shear and not the dilatational speed sqrt((lambda + 2 mu) / rho): the velocity that
+// moves the solid is the fluid's, projected to be divergence-free (seed eqs. 19-23), so the solid
+// deforms isochorically up to the projection's error and carries no dilatational waves (the seed
+// notes that the immersed solid is incompressible, sec. 3.1); the lambda part of its stress is
+// mostly a gradient that the pressure absorbs. Measured on configs/fsi-tiny (FSI3 flag, nu = 0.4,
+// solid h_min = 5.6 mm, fluid h = 20 mm): stable at dt = 1.6 h_min/c_s (2e-4 s), unstable at 2.0
+// (2.5e-4 s), where h_min/c_p = 5.1e-5 s would have been 4x too pessimistic. The coupled run's
+// safety factor (default 0.5) keeps a margin of about 3 for large strains, which stiffen the solid.
 #include <array>
 #include <cstdint>
 

@@ -10,7 +10,7 @@
 //     safety: 0.5                 # dt = safety * critical step (coupled_critical_step.hpp)
 //     check_time_step: true       # refuse a fixed time.dt above the critical step
 //     extra_inertia: true         # carry (rho_s - rho_f) on the solid side (coupled_extra_inertia)
-//     max_speed: 0                # m/s, stop when a node moves faster (0: the wave speed)
+//     max_speed: 0                # m/s, stop when a node moves faster (0: no bound)
 //
 // The rest comes from the solid's own config (solid_config.hpp): the time step and the end time
 // from `time:` (dt optional: absent means the agreed automatic step, coupled_time_step.hpp), the
@@ -33,7 +33,7 @@ struct CoupledSolidSettings {
   double safety = 0.5;         ///< on the critical step
   bool check_time_step = true;
   bool extra_inertia = true;
-  double max_speed = 0.0;  ///< 0: the dilatational wave speed of the solid
+  double max_speed = 0.0;  ///< 0: no bound (non-finite velocities still stop the run)
 };
 
 /// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that

@@ -1,0 +1,215 @@
+// Whole coupled runs: build/bin/fsirun launches the fluid and the solid programs as one MPMD job on
+// the tiny scene configs/fsi-tiny (the FSI3 geometry on coarse meshes), and the tests read what
+// the run wrote. Each TEST is registered as its own ctest test (tests/fsi/CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fsi/fluid/coupled_qoi_table.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path env_path(const char* name) {
+  const char* value = std::getenv(name);
+  return value ? fs::path(value) : fs::path();
+}
+
+struct ProgramRun {
+  int status = -1;
+  std::string output;
+  fs::path dir;
+};
+
+/// Run fsirun on a scene (default: configs/fsi-tiny) into a fresh directory of the build tree.
+ProgramRun fsirun(const std::string& name, const std::vector<std::string>& args,
+                  const std::string& scene = "fsi-tiny") {
+  ProgramRun run;
+  run.dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
+  fs::remove_all(run.dir);  // this test's own directory, so the run never needs --force
+  std::ostringstream cmd;
+  cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsirun").string() << "' '"
+      << (env_path("FSI_SOURCE_DIR") / "configs" / scene).string() << "' --no-plot --output '"
+      << run.dir.string() << "'";
+  for (const auto& a : args) cmd << " '" << a << "'";
+  cmd << " 2>&1";
+  FILE* pipe = popen(cmd.str().c_str(), "r");
+  if (!pipe)
+    return run;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
+  return run;
+}
+
+/// The last row of the solid's series: the tip displacement at the end of the run.
+std::array<double, 2> final_tip(const ProgramRun& run) {
+  const auto table = fsi::fluid::read_qoi_table(run.dir / "solid-qoi.csv");
+  return {table.column("tip_x").back(), table.column("tip_y").back()};
+}
+
+bool all_finite(const fs::path& csv) {
+  const auto table = fsi::fluid::read_qoi_table(csv);
+  for (const auto& column : table.columns) {
+    for (double v : column) {
+      if (!std::isfinite(v))
+        return false;
+    }
+  }
+  return true;
+}
+
+// --- Regression: the tip after N steps, on 1 and 2 fluid ranks ----------------------------------
+//
+// Reference (tests/fsi/reference/fsi_tiny_tip.csv): the tip at steps 100, ..., 500, produced by
+// this code with
+//   fsirun configs/fsi-tiny --np-fluid 1 --set time.dt=2e-5 --set time.end_time=0.01
+// (rows of solid-qoi.csv). Tolerance: 1e-9 of the displacement's magnitude at that step. The two
+// rank counts do the same arithmetic except the order of the sums across the partition (halo
+// sums, reductions), which changes last bits; measured, the 2-rank tip differs from the 1-rank one
+// by 1e-15 relative after 500 steps. 1e-9 leaves room for other compilers and BLAS builds, while
+// any change of the scheme (another force, time level or interpolation weight) moves the tip by far
+// more (halving dt changes it by 3e-3 relative at step 500).
+void expect_reference_tip(int fluid_ranks) {
+  const ProgramRun run = fsirun("regression_np" + std::to_string(fluid_ranks),
+                                {"--np-fluid", std::to_string(fluid_ranks), "--set", "time.dt=2e-5",
+                                 "--set", "time.end_time=0.01"});
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto ref = fsi::fluid::read_qoi_table(env_path("FSI_SOURCE_DIR") / "tests" / "fsi" /
+                                              "reference" / "fsi_tiny_tip.csv");
+  const auto got = fsi::fluid::read_qoi_table(run.dir / "solid-qoi.csv");
+  const auto& t = got.column("time");
+  for (std::size_t r = 0; r < ref.rows(); ++r) {
+    const double step = ref.column("step")[r];
+    std::size_t i = 0;
+    while (i < t.size() && std::abs(t[i] / 2e-5 - step) > 1e-6) ++i;
+    ASSERT_LT(i, t.size()) << "no row for step " << step << " in " << got.file;
+    const double rx = ref.column("tip_x")[r], ry = ref.column("tip_y")[r];
+    const double scale = std::hypot(rx, ry);
+    ASSERT_GT(scale, 0.0);
+    EXPECT_NEAR(got.column("tip_x")[i], rx, 1e-9 * scale) << "step " << step;
+    EXPECT_NEAR(got.column("tip_y")[i], ry, 1e-9 * scale) << "step " << step;
+  }
+}
+
+TEST(FsiRegression, TipAfter500StepsOnOneFluidRank) {
+  expect_reference_tip(1);
+}
+TEST(FsiRegression, TipAfter500StepsOnTwoFluidRanks) {
+  expect_reference_tip(2);
+}
+
+// --- Stability at the extremes
+// --------------------------------------------------------------------
+
+TEST(FsiStability, StepAboveTheCriticalStepIsRefusedBeforeTheFirstStep) {
+  const ProgramRun run = fsirun("dt_above_critical", {"--set", "time.dt=5e-4"});
+  EXPECT_NE(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("time.dt = 0.0005 s is above the stable step"), std::string::npos)
+      << run.output;
+}
+
+TEST(FsiStability, UncheckedStepAboveTheCriticalStepStopsWithADiagnosisNotNaN) {
+  // The start-up check switched off: the explicit coupling blows up, and the run must stop with a
+  // diagnosis naming the step and the node, leaving only finite numbers in its outputs.
+  const ProgramRun run = fsirun("dt_above_critical_unchecked", {"--set", "time.dt=5e-4", "--set",
+                                                                "coupling.check_time_step=false"});
+  EXPECT_NE(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("unstable at dt = 0.0005 s"), std::string::npos) << run.output;
+  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
+  EXPECT_TRUE(all_finite(run.dir / "fluid-qoi.csv"));
+}
+
+void expect_stable_run(const std::string& name, const std::vector<std::string>& sets) {
+  std::vector<std::string> args;
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  const ProgramRun run = fsirun(name, args);
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
+  EXPECT_TRUE(all_finite(run.dir / "qoi.csv"));
+  const auto tip = final_tip(run);
+  // The flag is pushed downstream and stays within its own length of where it started.
+  EXPECT_GT(std::hypot(tip[0], tip[1]), 0.0) << run.output;
+  EXPECT_LT(std::hypot(tip[0], tip[1]), 0.35) << run.output;
+}
+
+TEST(FsiStability, TenTimesSofterFlagRunsWithTheAutomaticStep) {
+  expect_stable_run("soft_flag", {"solid.material.mu=2.0e5", "solid.material.lambda=8.0e5"});
+}
+
+TEST(FsiStability, TenTimesStifferFlagRunsWithTheAutomaticStep) {
+  expect_stable_run("stiff_flag", {"solid.material.mu=2.0e7", "solid.material.lambda=8.0e7"});
+}
+
+TEST(FsiStability, LighterFlagHalfTheFluidDensity) {
+  expect_stable_run("density_ratio_0.5", {"solid.material.density=500"});
+}
+
+TEST(FsiStability, DenserFlagTwiceTheFluidDensity) {
+  expect_stable_run("density_ratio_2", {"solid.material.density=2000"});
+}
+
+TEST(FsiStability, DenserFlagTenTimesTheFluidDensity) {
+  expect_stable_run("density_ratio_10", {"solid.material.density=10000"});
+}
+
+TEST(FsiStability, StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCell) {
+  // A flag 1000x softer than FSI3's in the same flow folds over: every completed step has passed
+  // FsiSolid's det F > 0 check at every quadrature point, and a step that would invert a cell stops
+  // the run with the cell's index and position.
+  const ProgramRun run = fsirun("strong_deformation", {"--set", "solid.material.mu=2.0e3", "--set",
+                                                       "solid.material.lambda=8.0e3"});
+  if (run.status == 0) {
+    EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
+  } else {
+    EXPECT_NE(run.output.find("cell"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("inverted"), std::string::npos) << run.output;
+  }
+}
+
+// --- The launcher
+// -----------------------------------------------------------------------------------
+
+TEST(Fsirun, ComposesTheMpmdCommandOfACoupledScene) {
+  const ProgramRun run =
+      fsirun("dry_run", {"--np-fluid", "2", "--set", "fluid.mesh.size=0.03", "--set",
+                         "solid.mesh.size=0.015", "--set", "time.end_time=1", "--dry-run"});
+  ASSERT_EQ(run.status, 0) << run.output;
+  // fluid on 2 ranks with its own and the shared override, then the solid with its own.
+  EXPECT_NE(run.output.find("-np 2 "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("fluid.yaml --output"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--set mesh.size=0.03 --set time.end_time=1 : -np 1 "),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("solid.yaml --output"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--set mesh.size=0.015 --set time.end_time=1"), std::string::npos)
+      << run.output;
+}
+
+TEST(Fsirun, RunsAOneProgramSceneAlone) {
+  const ProgramRun run = fsirun("alone_dry_run", {"--dry-run"}, "turek-hron-csm1");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("solid alone"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find(" : "), std::string::npos) << run.output;
+}
+
+TEST(Fsirun, RefusesAnUnknownSceneListingTheKnownOnes) {
+  const ProgramRun run = fsirun("unknown", {"--dry-run"}, "no-such-scene");
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("no scene"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("turek-hron-fsi3"), std::string::npos) << run.output;
+}
+
+}  // namespace
