@@ -10,6 +10,8 @@
 #include "fsi/common/config.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
+#include "fsi/solid/coupled_solid_driver.hpp"
+#include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/solid_run.hpp"
 
 namespace {
@@ -42,8 +44,12 @@ int main(int argc, char** argv) {
     } else {
       fsi::common::log::configure("solid", MPI_COMM_WORLD, options.log_level);
       fsi::common::log::set_all_ranks(options.log_all_ranks);
-      code = fsi::solid::run_solid(options, std::vector<std::string>(argv, argv + argc),
-                                   MPI_COMM_WORLD);
+      const std::vector<std::string> command_line(argv, argv + argc);
+      // A `coupling:` block makes the scene coupled: FSI mode with the fluid program
+      // (coupled_solid_driver.hpp); otherwise the standalone solid (solid_run.hpp).
+      code = fsi::solid::config_is_coupled(options.config_file)
+                 ? fsi::solid::run_coupled_solid(options, command_line)
+                 : fsi::solid::run_solid(options, command_line, MPI_COMM_WORLD);
     }
   } catch (const fsi::common::Error& e) {
     // User errors and failed steps are raised on every rank alike (the solid is replicated).

@@ -16,6 +16,7 @@
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/summary_writer.hpp"
 #include "fsi/common/timer.hpp"
+#include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/newmark.hpp"
 #include "fsi/solid/periodic_statistics.hpp"
 #include "fsi/solid/solid_config.hpp"
@@ -184,7 +185,10 @@ void set_references(Run& run) {
 
 fsi::common::config::Schema solid_config_schema() {
   return {"solid", "solid.yaml: the hyperelastic solid (seed section 2.2), standalone or coupled",
-          [](fsi::common::config::Block& root) { (void)read_solid_config(root, "solid.yaml"); }};
+          [](fsi::common::config::Block& root) {
+            (void)read_solid_config(root, "solid.yaml");
+            (void)read_coupled_solid_settings(root);  // the coupled driver's block
+          }};
 }
 
 int run_solid(const fsi::common::cli::Options& cli, const std::vector<std::string>& command_line,
@@ -275,6 +279,9 @@ int run_solid(const fsi::common::cli::Options& cli, const std::vector<std::strin
       run_static(run);
     }
   } catch (const fsi::common::Error& e) {
+    fsi::common::log::info("stopped after ", run.steps, " completed steps; ",
+                           run_dir.path().string(),
+                           " keeps their output (summary.yaml: status \"failed\")");
     summary.set("status", "failed");
     summary.set("failure", e.what());
     finish_summary();

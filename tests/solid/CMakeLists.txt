@@ -15,3 +15,7 @@ fsi_add_gtest(NAME solid_periodic_statistics SOURCES test_periodic_statistics.cp
 fsi_add_gtest(NAME solid_bad_input SOURCES test_bad_input.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_extremes SOURCES test_extremes.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_linear_solver SOURCES test_linear_solver.cpp LIBS fsi::solid LABELS unit)
+fsi_add_gtest(NAME solid_program SOURCES test_program.cpp LIBS yaml-cpp LABELS regression
+              TIMEOUT 600)
+fsi_set_mpi_env(solid_program)
+add_dependencies(solid_program solid)
