@@ -15,7 +15,7 @@ boundary_conditions:
   - {tag: outlet, type: traction_free}
 time:
   scheme: ssp_rk3
-  end_time: 10.0   # from rest; the periodic state is reached after about 6 s
+  end_time: 8.0    # from rest: the ramp ends at 2 s, the flag oscillates periodically after ~5 s
 pressure_solver:
   type: direct
 output:

@@ -14,7 +14,7 @@ boundary_conditions:
   - {type: fixed, tag: clamped}
 analysis: dynamic
 time:
-  end_time: 10.0   # must equal fluid.yaml time.end_time (checked in the handshake)
+  end_time: 8.0    # must equal fluid.yaml time.end_time (checked in the handshake)
 points:
   - {name: A, x: [0.6, 0.2]}   # the first point is the tip: tip_x, tip_y
 output:
@@ -23,4 +23,4 @@ output:
 coupling:
   transport: {kind: mpmd}
   fluid_density: 1000
-  safety: 0.5
+  safety: 0.8      # dt = 0.8 h_min / c_s; measured stable limit 1.4-2.1 h_min / c_s (docs/validation.md)

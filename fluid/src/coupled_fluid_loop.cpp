@@ -48,7 +48,9 @@ CoupledFluidLoop::CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& 
       fields_(solver.mesh(), run.path(), "fluid"),
       series_(solver.mesh().comm, run.path() / kFluidSeriesFile,
               {"time", "body_drag", "body_lift", "kinetic_energy"}),
-      progress_(solver.mesh().comm, {.label = "fluid", .t_start = 0.0, .t_end = end_time}) {
+      // Plain progress lines, never a live bar: the two programs share one terminal, and mpirun
+      // gives each a pty, so a bar from each would overwrite the other's.
+      progress_(solver.mesh().comm, {.label = "fluid", .t_start = 0.0, .t_end = end_time, .live = false}) {
   if (!settings.body_boundaries.empty()) {
     const auto forces = body_force_settings(settings, solver.dim());
     body_.emplace(solver.mesh(), solver.boundary_state(), forces, solver.config().fluid.density);

@@ -38,7 +38,10 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
       run_(run),
       timers_(timers),
       flag_force_(static_cast<std::size_t>(model.dim()), 0.0),
-      progress_(comm, {.label = "solid", .t_start = 0.0, .t_end = run.dt * run.steps}) {
+      // Plain progress lines, never a live bar: the two programs share one terminal, and mpirun
+      // gives each a pty, so a bar from each would overwrite the other's.
+      progress_(comm,
+                {.label = "solid", .t_start = 0.0, .t_end = run.dt * run.steps, .live = false}) {
   for (const PointSettings& p : points) {
     probes_.push_back(locate_point(model.mesh(), p.name, p.x, p.where));
   }
