@@ -33,4 +33,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   add_executable(fluid app/main.cpp)
   # The coupled dispatch in main() (a `coupling:` block runs coupled_fluid_driver) needs fsi::fluid.
   target_link_libraries(fluid PRIVATE fsi::fluid)
+  # Its keys go into docs/config.md (tests/config: update_config_reference, config_reference_uptodate).
+  set_property(GLOBAL APPEND PROPERTY FSI_CONFIG_REFERENCE_PROGRAMS fluid)
 endif()

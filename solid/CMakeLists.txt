@@ -16,4 +16,6 @@ add_library(fsi::solid ALIAS fsi_solid)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   add_executable(solid app/main.cpp)
   target_link_libraries(solid PRIVATE fsi::solid)
+  # Its keys go into docs/config.md (tests/config: update_config_reference, config_reference_uptodate).
+  set_property(GLOBAL APPEND PROPERTY FSI_CONFIG_REFERENCE_PROGRAMS solid)
 endif()

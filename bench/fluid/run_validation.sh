@@ -28,6 +28,7 @@ declare -A keys=(
   [turek-hron-cfd3]="drag_mean drag_amplitude lift_mean lift_amplitude frequency"
   [turek-hron-cfd2]="drag lift"
 )
+mkdir -p "$out"
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=(dfg-2d-1 dfg-2d-2 turek-hron-cfd3 turek-hron-cfd2)
 

@@ -4,6 +4,7 @@
 
 #include "collective.hpp"
 #include "connect.hpp"
+#include "deadline.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
 #include "mpi_link.hpp"
@@ -59,14 +60,32 @@ void check_two_programs(const std::vector<int>& color, const std::vector<int>& s
 
 }  // namespace
 
-Connection connect_intercomm(MPI_Comm world, Side side, const TransportSettings& /*transport*/,
+Connection connect_intercomm(MPI_Comm world, Side side, const TransportSettings& transport,
                              bool by_appnum) {
   const int world_size = common::comm_size(world);
   const int my_side = side == Side::fluid ? 0 : 1;
   const int my_color = by_appnum ? application_number() : my_side;
   const int mine[2] = {my_color, my_side};
   std::vector<int> gathered(2 * static_cast<std::size_t>(world_size));
-  MPI_Allgather(mine, 2, MPI_INT, gathered.data(), 2, MPI_INT, world);
+  // Non-blocking, with a deadline: a partner program that never joins (it ended, runs without
+  // coupling, or is not a coupled program) must be an error, not a hang.
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Iallgather(mine, 2, MPI_INT, gathered.data(), 2, MPI_INT, world, &request);
+  const Deadline deadline(transport.connect_timeout);
+  Backoff backoff;
+  for (int done = 0; !done;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done)
+      break;
+    if (deadline.expired()) {
+      FSI_FAIL((by_appnum ? "transport mpmd" : "transport split")
+               << ": not every rank of this MPI job joined the coupling within "
+               << transport.connect_timeout
+               << " s (transport.connect_timeout): the other program ended, runs without coupling, "
+                  "or is not a coupled program");
+    }
+    backoff.pause();
+  }
   std::vector<int> color(world_size), sides(world_size);
   for (int r = 0; r < world_size; ++r) {
     color[r] = gathered[2 * r];

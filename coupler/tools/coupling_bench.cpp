@@ -4,8 +4,9 @@
 //
 //   mpirun -np $((Nf + 1)) coupling-bench --fluid-ranks Nf --cells-per-side 26 --solid-nodes 5000
 //
-// Fluid mesh: [0,1]^3, 6 n^3 tetrahedra (n = --cells-per-side). Solid: nodes on a sphere of
-// radius 0.25 (Fibonacci points) rotating slowly, so the cached walk is exercised every step.
+// Fluid mesh: [0,1]^3, 6 n^3 tetrahedra (n = --cells-per-side; --dim 2: [0,1]^2, 2 n^2
+// triangles). Solid: nodes on a sphere (circle) of radius 0.25 rotating slowly about the centre,
+// so the cached walk is exercised every step.
 // Prints one table row: medians over --steps steps (after --warmup), of the solid's round trip
 // (send to velocities back: the whole exchange as the solid sees it) and of the fluid ranks'
 // phases (the slowest rank each step), and the imbalance max/mean of owned solid nodes.
@@ -42,7 +43,7 @@ double max_over(MPI_Comm comm, double value) {
 int main(int argc, char** argv) {
   return fc::tools::run_program("coupling-bench", argc, argv, [&](auto& participant) {
     std::set<std::string> keys = fc::tools::transport_keys();
-    keys.insert({"fluid-ranks", "cells-per-side", "solid-nodes", "steps", "warmup"});
+    keys.insert({"fluid-ranks", "cells-per-side", "solid-nodes", "steps", "warmup", "dim"});
     const fc::tools::Arguments args(argc, argv, keys);
     const int n = args.integer("cells-per-side", 26);
     const std::int64_t solid_nodes = args.integer("solid-nodes", 5000);
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
     const MPI_Comm base = transport.kind == fc::TransportKind::split ? MPI_COMM_WORLD : side_comm;
     participant = std::make_unique<fc::Participant>(base, side, transport);
     const MPI_Comm comm = participant->comm();
-    const int dim = 3;
+    const int dim = args.integer("dim", 3);
     const double omega = 0.2;  // rad per step about z: nodes move ~0.05 cell per step
     std::vector<double> row(8, 0.0);
 
@@ -122,10 +123,10 @@ int main(int argc, char** argv) {
       for (int step = 0; step < warmup + steps; ++step) {
         const double a = omega * step / n;  // rotate about the vertical axis through the centre
         for (std::int64_t i = 0; i < solid_nodes; ++i) {
-          const double dx = x0[3 * i] - 0.5, dy = x0[3 * i + 1] - 0.5;
-          x[3 * i] = 0.5 + std::cos(a) * dx - std::sin(a) * dy;
-          x[3 * i + 1] = 0.5 + std::sin(a) * dx + std::cos(a) * dy;
-          fc::tools::fake_solid_force(dim, i, &x[3 * i], &f[3 * i]);
+          const double dx = x0[dim * i] - 0.5, dy = x0[dim * i + 1] - 0.5;
+          x[dim * i] = 0.5 + std::cos(a) * dx - std::sin(a) * dy;
+          x[dim * i + 1] = 0.5 + std::sin(a) * dx + std::cos(a) * dy;
+          fc::tools::fake_solid_force(dim, i, &x[dim * i], &f[dim * i]);
         }
         const auto t0 = std::chrono::steady_clock::now();
         coupling.send(x, f);

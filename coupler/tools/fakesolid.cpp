@@ -7,7 +7,7 @@
 // writes every node's u~ with 17 digits to --out (for byte-for-byte comparisons between
 // transports). --die-at-step k with --die-how exit|kill|abort|hang stops it before step k, to
 // test that the fluid then stops too (exit, kill: the process vanishes; abort: a clean error that
-// tells the fluid; hang: silence, the fluid must time out).
+// tells the fluid; hang: silence, the fluid must time out). --no-coupling 1 never joins at all.
 #include <signal.h>
 #include <unistd.h>
 
@@ -44,8 +44,11 @@ void die(const std::string& how, int step) {
 int main(int argc, char** argv) {
   return fc::tools::run_program("fakesolid", argc, argv, [&](auto& participant) {
     std::set<std::string> keys = fc::tools::transport_keys();
-    keys.insert({"dim", "nodes", "steps", "dt", "out", "die-at-step", "die-how"});
+    keys.insert({"dim", "nodes", "steps", "dt", "out", "die-at-step", "die-how", "no-coupling"});
     const fc::tools::Arguments args(argc, argv, keys);
+    // --no-coupling 1: start and end MPI without ever joining (a partner run without coupling).
+    if (args.integer("no-coupling", 0) != 0)
+      return;
     const int dim = args.integer("dim", 2);
     const std::int64_t n = args.integer("nodes", 200);
     const int steps = args.integer("steps", 5);

@@ -212,14 +212,17 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
         };
         double scale = 1.0;
         if (spec.amplitude_kind == VelocityAmplitude::flow_rate) {
-          // Flux of the P1 interpolant of shape * d through the tag: exact for P1 data.
+          // Flux of the P1 interpolant of shape * d through the tag: exact for P1 data. Nodes a
+          // stronger condition took (the no-slip edge of the inlet) carry zero, as they will.
+          std::vector<char> in_group(n, 0);
+          for (std::int32_t a : group.nodes) in_group[static_cast<std::size_t>(a)] = 1;
           double flux = 0;
           for (std::int32_t f = 0; f < m.num_facets(); ++f) {
             if (m.facet_tag[f] != m.boundary_tag(spec.tag))
               continue;
             const auto nf = facet_normal(f);
             double mean_shape = 0;
-            for (int a = 0; a < dim_; ++a) mean_shape += shape(m.node(m.facet(f)[a])) / dim_;
+            for (int a = 0; a < dim_; ++a) mean_shape += in_group[m.facet(f)[a]] ? shape(m.node(m.facet(f)[a])) / dim_ : 0.0;
             flux -= mean_shape * dot(d, nf);  // inward flux: minus the outward normal
           }
           flux = common::global_sum(mesh.comm, flux);

@@ -69,6 +69,10 @@ struct LinearSolver::Impl {
   void factor_umfpack(const SparseMatrix& K) {
     if (!umfpack) {
       umfpack.emplace();
+      // The tangent's pattern is symmetric (node blocks) and its values nearly so (a follower
+      // load stiffness is small beside the material one): the symmetric strategy (AMD on A + A^T,
+      // diagonal pivots preferred) fills far less than the unsymmetric default picks here.
+      umfpack->umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
       umfpack->analyzePattern(K);
     }
     umfpack->factorize(K);

@@ -55,15 +55,25 @@ void log_iteration(const std::string& label, bool verbose, int it, double r, dou
 
 NewtonReport newton_solve(const ResidualFunction& residual, std::span<double> u,
                           const NewtonSettings& settings, double force_scale, double length_scale,
-                          LinearSolver& solver, SparseMatrix& K, const std::string& label) {
+                          LinearSolver& solver, SparseMatrix& K, const std::string& label,
+                          fsi::common::Timers* timers) {
   NewtonReport report;
   const std::size_t n = u.size();
   std::vector<double> r(n), du(n);
   const double residual_floor = settings.absolute_residual_tolerance * force_scale;
   const double increment_limit = settings.increment_tolerance * length_scale;
 
+  // Times a phase when timers were given.
+  auto timed = [timers](const char* phase, const auto& work) {
+    if (timers == nullptr) {
+      work();
+      return;
+    }
+    fsi::common::ScopedTimer t(*timers, phase);
+    work();
+  };
   try {
-    residual(u, r, &K);
+    timed("assemble", [&] { residual(u, r, &K); });
   } catch (const InvertedElementError& e) {
     report.failure = e.what();
     return report;
@@ -83,9 +93,11 @@ NewtonReport newton_solve(const ResidualFunction& residual, std::span<double> u,
   const double residual_limit = std::max(settings.residual_tolerance * r0, residual_floor);
 
   for (int it = 1; it <= settings.max_iterations; ++it) {
-    solver.factor(K);
     std::transform(r.begin(), r.end(), r.begin(), [](double x) { return -x; });
-    solver.solve(r, du);
+    timed("linear solve", [&] {
+      solver.factor(K);
+      solver.solve(r, du);
+    });
     for (std::size_t k = 0; k < n; ++k) {
       u[k] += du[k];
     }
@@ -93,7 +105,7 @@ NewtonReport newton_solve(const ResidualFunction& residual, std::span<double> u,
     const double du_norm = norm_inf(du);
     report.increment_norms.push_back(du_norm);
     try {
-      residual(u, r, &K);
+      timed("assemble", [&] { residual(u, r, &K); });
     } catch (const InvertedElementError& e) {
       report.failure = e.what();
       return report;

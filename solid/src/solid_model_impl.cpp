@@ -26,6 +26,39 @@ struct ShearVoigt<3> {
   static constexpr int J[3] = {2, 2, 1};
 };
 
+/// K_e += w (B^T D B + (G S G^T) (x) I): the material and geometric tangent at one point.
+/// B (scratch) maps the nodal variations to dE = sym(F^T grad dw) in Voigt form with engineering
+/// shear rows: B_(II),(a,i) = F_iI G_aI, B_(IJ),(a,i) = F_iI G_aJ + F_iJ G_aI.
+template <int Dim, int NN>
+void add_tangent(const Eigen::Matrix<double, Dim, Dim>& F, const Eigen::Matrix<double, NN, Dim>& G,
+                 double w, const MaterialResponse<Dim>& response,
+                 Eigen::Matrix<double, voigt_size<Dim>, Dim * NN>& B,
+                 Eigen::Matrix<double, Dim * NN, Dim * NN>& Ke) {
+  for (int a = 0; a < NN; ++a) {
+    for (int i = 0; i < Dim; ++i) {
+      const int col = Dim * a + i;
+      for (int I = 0; I < Dim; ++I) {
+        B(I, col) = F(i, I) * G(a, I);
+      }
+      for (int s = 0; s < ShearVoigt<Dim>::count; ++s) {
+        const int I = ShearVoigt<Dim>::I[s];
+        const int J = ShearVoigt<Dim>::J[s];
+        B(Dim + s, col) = F(i, I) * G(a, J) + F(i, J) * G(a, I);
+      }
+    }
+  }
+  const Eigen::Matrix<double, voigt_size<Dim>, Dim* NN> DB = w * response.D * B;
+  Ke.noalias() += B.transpose() * DB;
+  const Eigen::Matrix<double, NN, NN> GSG = w * G * response.S * G.transpose();
+  for (int a = 0; a < NN; ++a) {
+    for (int b = 0; b < NN; ++b) {
+      for (int i = 0; i < Dim; ++i) {
+        Ke(Dim * a + i, Dim * b + i) += GSG(a, b);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -170,33 +203,8 @@ void SolidModel::Impl<Dim>::internal_force(std::span<const double> d, std::span<
       material.evaluate<Dim>(F, with_tangent, response);
       const Tensor FS = F * response.S;
       fe.noalias() += w * FS * G.transpose();  // eq. 39: f^A_i = (dW^A/dX_K, P_Ki)
-      if (!with_tangent) {
-        continue;
-      }
-      // Material part B^T D B: dE_IJ = sym(F_iI dW^a/dX_J) w_ai (engineering shear rows).
-      for (int a = 0; a < NN; ++a) {
-        for (int i = 0; i < Dim; ++i) {
-          const int col = Dim * a + i;
-          for (int I = 0; I < Dim; ++I) {
-            B(I, col) = F(i, I) * G(a, I);
-          }
-          for (int s = 0; s < ShearVoigt<Dim>::count; ++s) {
-            const int I = ShearVoigt<Dim>::I[s];
-            const int J = ShearVoigt<Dim>::J[s];
-            B(Dim + s, col) = F(i, I) * G(a, J) + F(i, J) * G(a, I);
-          }
-        }
-      }
-      const Eigen::Matrix<double, V, Dim* NN> DB = w * response.D * B;
-      Ke.noalias() += B.transpose() * DB;
-      // Geometric part: (grad W^a . S . grad W^b) delta_ij.
-      const Eigen::Matrix<double, NN, NN> GSG = w * G * response.S * G.transpose();
-      for (int a = 0; a < NN; ++a) {
-        for (int b = 0; b < NN; ++b) {
-          for (int i = 0; i < Dim; ++i) {
-            Ke(Dim * a + i, Dim * b + i) += GSG(a, b);
-          }
-        }
+      if (with_tangent) {
+        add_tangent<Dim, NN>(F, G, w, response, B, Ke);
       }
     }
     const std::int32_t* nodes = mesh.cell(c);

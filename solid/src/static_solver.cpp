@@ -12,7 +12,8 @@ namespace fsi::solid {
 
 StaticReport solve_static(const SolidModel& model, const LoadSteppingSettings& stepping,
                           const NewtonSettings& newton, LinearSolverKind solver_kind,
-                          std::span<double> d, const LoadStepCallback& on_step) {
+                          std::span<double> d, const LoadStepCallback& on_step,
+                          fsi::common::Timers* timers) {
   FSI_CHECK(stepping.steps >= 1, "load_stepping.steps must be >= 1 (got " << stepping.steps << ")");
   FSI_CHECK(stepping.max_cuts >= 0,
             "load_stepping.max_cuts must be >= 0 (got " << stepping.max_cuts << ")");
@@ -44,7 +45,7 @@ StaticReport solve_static(const SolidModel& model, const LoadSteppingSettings& s
     std::ostringstream label;
     label << "load " << target;
     const NewtonReport step = newton_solve(residual, trial, newton, model.force_scale(),
-                                           model.length_scale(), solver, K, label.str());
+                                           model.length_scale(), solver, K, label.str(), timers);
     report.newton_iterations += step.iterations;
     if (!step.converged) {
       FSI_CHECK(level < stepping.max_cuts, "static solve stopped at load factor "

@@ -114,7 +114,7 @@ TEST(RunDirectory, AtomicWriteReplacesAndLeavesNoTemporary) {
       ADD_FAILURE() << "write into a missing directory was accepted";
     } catch (const Error& e) {
       EXPECT_EQ(std::string(e.what()).rfind((base / "missing" / "x.yaml.tmp").string() +
-                                                ": cannot write (No such file or directory)",
+                                                ": cannot create file (No such file or directory)",
                                             0),
                 0u)
           << e.what();

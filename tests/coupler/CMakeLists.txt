@@ -50,7 +50,7 @@ endforeach()
 # Program-level tests: two programs for real (run_programs.sh lists the cases).
 foreach(case IN ITEMS transports solid-ranks prescribed killed-mpmd exits-mpmd killed-port
                       exits-port killed-socket exits-socket aborts-socket hangs-socket
-                      no-partner-mpmd stale-port)
+                      partner-never-joins-mpmd no-partner-mpmd stale-port)
   set(name coupler_programs.${case})
   add_test(NAME ${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_programs.sh ${case}

@@ -2,7 +2,7 @@
 # Program-level coupling tests: the real multi-program set-ups with the fake programs.
 #   run_programs.sh <case> <bin dir> <work dir> <data dir>
 # Cases: transports, solid-ranks, prescribed, killed-<mpmd|port|socket>, exits-<port|socket>,
-#        hangs-socket, no-partner-mpmd, stale-port.
+#        aborts-socket, hangs-socket, partner-never-joins-mpmd, no-partner-mpmd, stale-port.
 # Needs MPIEXEC and the Open MPI loopback/root environment (set by ctest, fsi_set_mpi_env).
 set -u
 case_name=$1 bin=$2 work=$3 data=$4
@@ -136,6 +136,15 @@ hangs-socket)
   [ "$rc" != 0 ] || fail "the fluid exited 0 although the solid hangs"
   elapsed_ok "$begin" "$(now)" 20 || fail "the fluid took too long"
   expect_in "fakefluid: error: timed out after 3 s waiting for the positions and forces of step 2 from solid rank 0" fluid.log
+  ;;
+partner-never-joins-mpmd)
+  # The other program of the MPMD job never joins the coupling: the fluid stops at its connect
+  # timeout instead of waiting forever.
+  begin=$(now)
+  "$MPIEXEC" --oversubscribe -np 2 "$FLUID" --transport mpmd --connect-timeout 2 \
+    : -np 1 "$SOLID" --transport mpmd --no-coupling 1 > run.log 2>&1 && fail "exit code 0"
+  elapsed_ok "$begin" "$(now)" 15 || fail "took too long"
+  expect_in "transport mpmd: not every rank of this MPI job joined the coupling within 2 s" run.log
   ;;
 no-partner-mpmd)
   "$MPIEXEC" --oversubscribe -np 2 "$FLUID" --transport mpmd > run.log 2>&1 && fail "exit code 0 without a partner"

@@ -30,3 +30,7 @@ foreach(np 1 2)
   set_tests_properties(fluid_regression_dfg_2d_1.np${np} PROPERTIES LABELS "regression"
                        PROCESSORS ${np} TIMEOUT 300)
 endforeach()
+fsi_add_mpi_gtest(NAME fluid_pressure_solvers SOURCES test_pressure_solvers.cpp
+                  LIBS fsi_fluid_test_support RANKS 1 2 LABELS mpi)
+fsi_add_mpi_gtest(NAME fluid_boundary_conditions SOURCES test_boundary_conditions.cpp
+                  LIBS fsi_fluid_test_support RANKS 1 2 LABELS mpi)

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fsi/common/timer.hpp"
 #include "fsi/solid/linear_solver.hpp"
 
 namespace fsi::solid {
@@ -45,8 +46,11 @@ using ResidualFunction =
 
 /// @brief Solve r(u) = 0 from the initial guess in u (overwritten with the last iterate).
 /// `label` prefixes the log lines ("step 12"). Does not throw on non-convergence: check the report.
+/// With `timers`, the residual/tangent evaluations and the factor+solve are timed as the phases
+/// "assemble" and "linear solve" (nested in whatever phase is running).
 NewtonReport newton_solve(const ResidualFunction& residual, std::span<double> u,
                           const NewtonSettings& settings, double force_scale, double length_scale,
-                          LinearSolver& solver, SparseMatrix& K, const std::string& label);
+                          LinearSolver& solver, SparseMatrix& K, const std::string& label,
+                          fsi::common::Timers* timers = nullptr);
 
 }  // namespace fsi::solid

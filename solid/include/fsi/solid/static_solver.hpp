@@ -36,6 +36,7 @@ struct StaticReport {
 /// last converged state.
 StaticReport solve_static(const SolidModel& model, const LoadSteppingSettings& stepping,
                           const NewtonSettings& newton, LinearSolverKind solver,
-                          std::span<double> d, const LoadStepCallback& on_step = {});
+                          std::span<double> d, const LoadStepCallback& on_step = {},
+                          fsi::common::Timers* timers = nullptr);
 
 }  // namespace fsi::solid
