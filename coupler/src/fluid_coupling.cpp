@@ -176,6 +176,7 @@ bool FluidCoupling::receive() {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<detail::NodeBlock> blocks;
     bool bye = false;
+    StepControl control{};
     detail::collectively(participant_.comm(), [&] {
       const std::string what = "the positions and forces of step " + std::to_string(step_);
       const auto messages = participant_.link().receive(
@@ -189,19 +190,22 @@ bool FluidCoupling::receive() {
         const std::string context =
             std::string(detail::tag_name(m.tag)) + " from solid rank " + std::to_string(m.source);
         if (bye) {
-          const std::int64_t steps = detail::decode_bye(m.payload, context);
-          FSI_CHECK(steps == step_, "coupling: the solid finalized after "
-                                        << steps << " steps, the fluid received " << step_);
+          const detail::Bye b = detail::decode_bye(m.payload, context);
+          FSI_CHECK(b.steps == step_, "coupling: the solid finalized after "
+                                          << b.steps << " steps, the fluid received " << step_);
+          control = control | StepControl::decode(b.control);
           continue;
         }
         FSI_CHECK(m.tag == detail::tag_step,
                   "coupling: expected STEP, received " << detail::tag_name(m.tag));
         blocks.push_back(detail::decode_step(m.payload, s.dim, context));
+        control = control | StepControl::decode(blocks.back().control);
         FSI_CHECK(blocks.back().step == step_,
                   context << " is for step " << blocks.back().step << ", expected " << step_);
       }
     });
     timings_.receive += seconds_since(t0);
+    partner_control_ = control;
     if (bye) {
       solid_finalized_ = true;
       return false;
@@ -340,7 +344,7 @@ void FluidCoupling::interpolate(std::span<const double> velocity, std::span<doub
   }
 }
 
-void FluidCoupling::send_velocities(std::span<const double> velocity) {
+void FluidCoupling::send_velocities(std::span<const double> velocity, StepControl control) {
   State& s = *state_;
   const int dim = s.dim;
   FSI_CHECK(s.have_step, "FluidCoupling::send_velocities without a received step");
@@ -358,7 +362,8 @@ void FluidCoupling::send_velocities(std::span<const double> velocity) {
   }
   detail::Link& link = participant_.link();
   for (const int r : s.solid_ranks) {
-    link.send(r, detail::tag_velocity, detail::encode_velocity(step_ - 1, ids[r], u[r]));
+    link.send(r, detail::tag_velocity,
+              detail::encode_velocity(step_ - 1, ids[r], u[r], control.encode()));
   }
   s.have_step = false;
   timings_.send += seconds_since(t0);

@@ -95,14 +95,16 @@ std::vector<double> decode_boxes(std::span<const std::byte> bytes, int dim, int 
 }
 
 Bytes encode_step(std::int64_t step, std::span<const std::int64_t> ids,
-                  std::span<const double> positions, std::span<const double> forces) {
+                  std::span<const double> positions, std::span<const double> forces,
+                  std::uint32_t control) {
   ByteWriter w;
-  w.reserve(16 + ids.size_bytes() + positions.size_bytes() + forces.size_bytes());
+  w.reserve(20 + ids.size_bytes() + positions.size_bytes() + forces.size_bytes());
   w.put(step);
   w.put(static_cast<std::int64_t>(ids.size()));
   w.put_array(ids);
   w.put_array(positions);
   w.put_array(forces);
+  w.put(control);
   return w.take();
 }
 
@@ -115,18 +117,20 @@ NodeBlock decode_step(std::span<const std::byte> bytes, int dim, const std::stri
   b.ids = r.get_array<std::int64_t>(static_cast<std::size_t>(m));
   b.first = r.get_array<double>(static_cast<std::size_t>(m) * dim);
   b.second = r.get_array<double>(static_cast<std::size_t>(m) * dim);
+  b.control = r.get<std::uint32_t>();
   r.expect_end();
   return b;
 }
 
 Bytes encode_velocity(std::int64_t step, std::span<const std::int64_t> ids,
-                      std::span<const double> velocities) {
+                      std::span<const double> velocities, std::uint32_t control) {
   ByteWriter w;
-  w.reserve(16 + ids.size_bytes() + velocities.size_bytes());
+  w.reserve(20 + ids.size_bytes() + velocities.size_bytes());
   w.put(step);
   w.put(static_cast<std::int64_t>(ids.size()));
   w.put_array(ids);
   w.put_array(velocities);
+  w.put(control);
   return w.take();
 }
 
@@ -138,21 +142,25 @@ NodeBlock decode_velocity(std::span<const std::byte> bytes, int dim, const std::
   check_count(m, what);
   b.ids = r.get_array<std::int64_t>(static_cast<std::size_t>(m));
   b.first = r.get_array<double>(static_cast<std::size_t>(m) * dim);
+  b.control = r.get<std::uint32_t>();
   r.expect_end();
   return b;
 }
 
-Bytes encode_bye(std::int64_t steps) {
+Bytes encode_bye(std::int64_t steps, std::uint32_t control) {
   ByteWriter w;
   w.put(steps);
+  w.put(control);
   return w.take();
 }
 
-std::int64_t decode_bye(std::span<const std::byte> bytes, const std::string& what) {
+Bye decode_bye(std::span<const std::byte> bytes, const std::string& what) {
   ByteReader r(bytes, what);
-  const auto steps = r.get<std::int64_t>();
+  Bye b;
+  b.steps = r.get<std::int64_t>();
+  b.control = r.get<std::uint32_t>();
   r.expect_end();
-  return steps;
+  return b;
 }
 
 Bytes encode_abort(const Abort& abort) {

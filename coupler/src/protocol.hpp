@@ -12,7 +12,8 @@
 namespace fsi::coupler::detail {
 
 /// Version of the message layout; both sides must speak the same one.
-inline constexpr std::uint32_t protocol_version = 1;
+/// 2: STEP, VELOCITY and BYE end with a u32 step control (checkpoint/stop agreement).
+inline constexpr std::uint32_t protocol_version = 2;
 
 /// Message tags (MPI tags on the MPI transports, the frame's tag field on TCP).
 enum Tag : std::int32_t {
@@ -60,17 +61,23 @@ struct NodeBlock {
   std::vector<std::int64_t> ids;
   std::vector<double> first;   ///< STEP: positions; VELOCITY: velocities (dim per node)
   std::vector<double> second;  ///< STEP: forces (dim per node); VELOCITY: unused
+  std::uint32_t control = 0;   ///< the sender's step control (step_control.hpp)
 };
 Bytes encode_step(std::int64_t step, std::span<const std::int64_t> ids,
-                  std::span<const double> positions, std::span<const double> forces);
+                  std::span<const double> positions, std::span<const double> forces,
+                  std::uint32_t control = 0);
 NodeBlock decode_step(std::span<const std::byte> bytes, int dim, const std::string& what);
 Bytes encode_velocity(std::int64_t step, std::span<const std::int64_t> ids,
-                      std::span<const double> velocities);
+                      std::span<const double> velocities, std::uint32_t control = 0);
 NodeBlock decode_velocity(std::span<const std::byte> bytes, int dim, const std::string& what);
 
-/// @brief BYE carries the number of steps the sender completed.
-Bytes encode_bye(std::int64_t steps);
-std::int64_t decode_bye(std::span<const std::byte> bytes, const std::string& what);
+/// @brief BYE carries the number of steps the sender completed and its step control (a stop).
+struct Bye {
+  std::int64_t steps = 0;
+  std::uint32_t control = 0;
+};
+Bytes encode_bye(std::int64_t steps, std::uint32_t control = 0);
+Bye decode_bye(std::span<const std::byte> bytes, const std::string& what);
 
 /// @brief ABORT: who stops and why.
 struct Abort {

@@ -143,7 +143,8 @@ int SolidCoupling::num_fluid_ranks() const {
   return state_->num_fluid;
 }
 
-void SolidCoupling::send(std::span<const double> positions, std::span<const double> forces) {
+void SolidCoupling::send(std::span<const double> positions, std::span<const double> forces,
+                         StepControl control) {
   State& s = *state_;
   const std::size_t m = s.ids.size();
   FSI_CHECK(!s.finalized, "SolidCoupling::send after finalize()");
@@ -181,7 +182,7 @@ void SolidCoupling::send(std::span<const double> positions, std::span<const doub
       x.insert(x.end(), &positions[s.dim * i], &positions[s.dim * i] + s.dim);
       f.insert(f.end(), &forces[s.dim * i], &forces[s.dim * i] + s.dim);
     }
-    link.send(r, detail::tag_step, detail::encode_step(step_, ids, x, f));
+    link.send(r, detail::tag_step, detail::encode_step(step_, ids, x, f, control.encode()));
   }
   s.sent = true;
 }
@@ -199,6 +200,7 @@ void SolidCoupling::receive_velocities(std::span<double> velocities) {
       const auto messages = participant_.link().receive(
           s.fluid_ranks, participant_.transport().exchange_timeout, what);
       std::vector<int> hits(m, 0);
+      StepControl control{};
       for (const detail::Message& msg : messages) {
         const std::string context = "VELOCITY from fluid rank " + std::to_string(msg.source);
         FSI_CHECK(msg.tag != detail::tag_bye, "the fluid finalized the coupling after "
@@ -209,6 +211,7 @@ void SolidCoupling::receive_velocities(std::span<double> velocities) {
         const detail::NodeBlock block = detail::decode_velocity(msg.payload, s.dim, context);
         FSI_CHECK(block.step == step_,
                   context << " is for step " << block.step << ", expected " << step_);
+        control = control | StepControl::decode(block.control);
         for (std::size_t j = 0; j < block.ids.size(); ++j) {
           const std::int32_t i = s.local_of(block.ids[j]);
           FSI_CHECK(i >= 0, context << " carries node " << block.ids[j]
@@ -222,13 +225,14 @@ void SolidCoupling::receive_velocities(std::span<double> velocities) {
                                              << " received " << hits[i]
                                              << " velocities from the fluid (expected exactly 1)");
       }
+      partner_control_ = control;
     });
     s.sent = false;
     ++step_;
   });
 }
 
-void SolidCoupling::finalize() {
+void SolidCoupling::finalize(StepControl control) {
   detail::notify_partner_on_error(participant_, [&] {
     State& s = *state_;
     FSI_CHECK(!s.finalized, "SolidCoupling::finalize called twice");
@@ -236,7 +240,7 @@ void SolidCoupling::finalize() {
     detail::Link& link = participant_.link();
     detail::collectively(participant_.comm(), [&] {
       for (int f = 0; f < s.num_fluid; ++f)
-        link.send(f, detail::tag_bye, detail::encode_bye(step_));
+        link.send(f, detail::tag_bye, detail::encode_bye(step_, control.encode()));
       const auto messages =
           link.receive(s.fluid_ranks, participant_.transport().exchange_timeout, "the fluid's BYE");
       for (const detail::Message& msg : messages) {
@@ -244,7 +248,7 @@ void SolidCoupling::finalize() {
                                                   << step_ << " steps but fluid rank " << msg.source
                                                   << " sent " << detail::tag_name(msg.tag)
                                                   << " instead of BYE");
-        const std::int64_t steps = detail::decode_bye(msg.payload, "BYE");
+        const std::int64_t steps = detail::decode_bye(msg.payload, "BYE").steps;
         FSI_CHECK(steps == step_, "coupling: the fluid finalized after "
                                       << steps << " steps, the solid after " << step_);
       }

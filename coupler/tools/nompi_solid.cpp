@@ -86,7 +86,7 @@ enum : std::int32_t {
   BYE = 30,
   ABORT = 99
 };
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2;
 
 // --- TCP framing (protocol doc, "TCP"): magic "FSIc", i32 tag, u64 length, payload. Blocking I/O
 // with a poll() timeout is enough for a single-rank solid.
@@ -300,6 +300,8 @@ int run(int argc, char** argv) {
   std::vector<double> x = fsi::coupler::tools::fake_solid_positions(dim, n);
   std::vector<double> f(x.size()), u(x.size());
   FILE* out = args.count("out") ? std::fopen(args["out"].c_str(), "w") : nullptr;
+  std::int64_t done = 0;
+  std::uint32_t stop_control = 0;
   for (std::int64_t step = 0; step < steps; ++step) {
     for (std::int64_t a = 0; a < n; ++a) {
       fsi::coupler::tools::fake_solid_force(dim, a, &x[a * dim], &f[a * dim]);
@@ -329,6 +331,7 @@ int run(int argc, char** argv) {
         for (int k = 0; k < dim; ++k) s.put(x[a * dim + k]);
       for (const auto a : to[r])
         for (int k = 0; k < dim; ++k) s.put(f[a * dim + k]);
+      s.put(std::uint32_t{0});  // step control: no checkpoint, no stop (this solid has neither)
       send_frame(fluid[r], STEP, s.bytes);
     }
     for (std::uint32_t r = 0; r < nf; ++r) {
@@ -341,6 +344,9 @@ int run(int argc, char** argv) {
       for (auto& id : ids) id = vr.get<std::int64_t>();
       for (const auto id : ids)
         for (int k = 0; k < dim; ++k) u[id * dim + k] = vr.get<double>();
+      const auto control = vr.get<std::uint32_t>();  // step control: bits 8-15, a stop signal
+      if ((control >> 8) != 0)
+        stop_control = control;
     }
     if (out) {
       std::fprintf(out, "step %lld velocities", static_cast<long long>(step));
@@ -348,12 +354,16 @@ int run(int argc, char** argv) {
       std::fprintf(out, "\n");
     }
     for (std::size_t i = 0; i < x.size(); ++i) x[i] += dt * u[i];
+    done = step + 1;
+    if (stop_control != 0)
+      break;  // the fluid was stopped by a signal: stop with it after this step
   }
 
   // 5. BYE to every fluid rank, BYE back from every fluid rank.
   for (const int fd : fluid) {
     Writer bye;
-    bye.put(static_cast<std::int64_t>(steps));
+    bye.put(done);
+    bye.put(stop_control);  // step control: 0 at the normal end, else the agreed stop
     send_frame(fd, BYE, bye.bytes);
   }
   for (const int fd : fluid) {
@@ -362,7 +372,7 @@ int run(int argc, char** argv) {
   }
   if (out)
     std::fclose(out);
-  std::printf("nompi-solid: %d steps, %lld nodes, %u fluid ranks\n", steps,
+  std::printf("nompi-solid: %lld steps, %lld nodes, %u fluid ranks\n", static_cast<long long>(done),
               static_cast<long long>(n), nf);
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "fsi/common/error.hpp"
+#include "fsi/coupler/step_control.hpp"
 #include "handshake.hpp"
 
 namespace fsi::coupler::detail {
@@ -86,13 +87,15 @@ TEST(Protocol, NotACouplerPeerIsNamed) {
 TEST(Protocol, StepAndVelocityRoundTrip) {
   const std::vector<std::int64_t> ids{3, 9};
   const std::vector<double> x{0.1, 0.2, 0.3, 0.4}, f{1, 2, 3, 4};
-  const NodeBlock s = decode_step(encode_step(7, ids, x, f), 2, "STEP");
+  const NodeBlock s = decode_step(encode_step(7, ids, x, f, 0x0f01u), 2, "STEP");
   EXPECT_EQ(s.step, 7);
+  EXPECT_EQ(s.control, 0x0f01u);
   EXPECT_EQ(s.ids, ids);
   EXPECT_EQ(s.first, x);
   EXPECT_EQ(s.second, f);
-  const NodeBlock v = decode_velocity(encode_velocity(7, ids, x), 2, "VELOCITY");
+  const NodeBlock v = decode_velocity(encode_velocity(7, ids, x, 0x0200u), 2, "VELOCITY");
   EXPECT_EQ(v.ids, ids);
+  EXPECT_EQ(v.control, 0x0200u);
   EXPECT_EQ(v.first, x);
   // Empty blocks are legal: a fluid rank whose box holds none of a solid rank's nodes.
   EXPECT_TRUE(decode_step(encode_step(0, {}, {}, {}), 3, "STEP").ids.empty());
@@ -115,7 +118,21 @@ TEST(Protocol, AbortAndByeRoundTrip) {
   EXPECT_EQ(a.side, Side::solid);
   EXPECT_EQ(a.rank, 3u);
   EXPECT_EQ(a.message, "Newton failed");
-  EXPECT_EQ(decode_bye(encode_bye(12), "BYE"), 12);
+  const Bye bye = decode_bye(encode_bye(12, 0x0f01u), "BYE");
+  EXPECT_EQ(bye.steps, 12);
+  EXPECT_EQ(bye.control, 0x0f01u);
+}
+
+TEST(Protocol, StepControlEncodesCheckpointAndSignalAndOrs) {
+  const StepControl none{}, checkpoint{true, 0}, term{true, 15}, interrupt{false, 2};
+  EXPECT_EQ(none.encode(), 0u);
+  EXPECT_EQ(term.encode(), 0x0f01u);
+  for (const StepControl& c : {none, checkpoint, term, interrupt})
+    EXPECT_EQ(StepControl::decode(c.encode()), c);
+  // Either program's checkpoint and either's stop hold for both; two signals: the larger.
+  EXPECT_EQ(checkpoint | interrupt, (StepControl{true, 2}));
+  EXPECT_EQ(interrupt | term, (StepControl{true, 15}));
+  EXPECT_EQ(none | none, none);
 }
 
 TEST(Handshake, MatchingHellosPass) {
@@ -143,8 +160,10 @@ TEST(Handshake, EveryDifferenceIsListedWithBothValues) {
 
 TEST(Handshake, VersionAndRoles) {
   Hello f = fluid_hello(), s = solid_hello();
-  s.version = 2;
-  EXPECT_NE(error_of(f, s).find("protocol version: fluid 1, solid 2"), std::string::npos);
+  s.version = protocol_version + 1;
+  const std::string expected = "protocol version: fluid " + std::to_string(protocol_version) +
+                               ", solid " + std::to_string(protocol_version + 1);
+  EXPECT_NE(error_of(f, s).find(expected), std::string::npos) << error_of(f, s);
   s = fluid_hello();
   EXPECT_NE(error_of(f, s).find("both programs are fluid programs"), std::string::npos);
 }

@@ -29,6 +29,7 @@
 #include "fsi/common/distributed_mesh.hpp"
 #include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/settings.hpp"
+#include "fsi/coupler/step_control.hpp"
 
 namespace fsi::coupler {
 
@@ -96,7 +97,14 @@ class FluidCoupling {
   ///
   /// velocity has dim entries per local node, ghosts up to date. The positions are those of the
   /// last receive() (Algorithm 1: J is evaluated at x^n, applied to u^{n+1}).
-  void send_velocities(std::span<const double> velocity);
+  ///
+  /// control: the fluid's decision after this step (checkpoint, stop), which the solid ORs with
+  /// its own and returns with the next STEP or BYE (partner_control()).
+  void send_velocities(std::span<const double> velocity, StepControl control = {});
+
+  /// @brief The solid's control from the last receive(): the agreed decision (fluid's OR solid's)
+  /// for the step completed before it. A stop arrives with the solid's BYE (receive() false).
+  StepControl partner_control() const { return partner_control_; }
 
   /// @brief Interpolate without sending (u~ for this rank's owned solid nodes, in the order of
   /// owned_solid_nodes()); for diagnostics and tests.
@@ -129,6 +137,7 @@ class FluidCoupling {
   FluidCouplingTimings timings_;
   std::int64_t step_ = 0;
   bool solid_finalized_ = false;
+  StepControl partner_control_{};
   bool finalized_ = false;
 };
 

@@ -19,6 +19,7 @@
 
 #include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/settings.hpp"
+#include "fsi/coupler/step_control.hpp"
 
 namespace fsi::coupler {
 
@@ -50,7 +51,11 @@ class SolidCoupling {
   /// Each node goes only to the fluid ranks whose ghost-extended bounding box contains it (one
   /// message per fluid rank, possibly empty). Returns once the messages are posted; the spans may
   /// be reused at once (they are copied).
-  void send(std::span<const double> positions, std::span<const double> forces);
+  ///
+  /// control: the agreed decision (this solid's OR the fluid's partner_control()) for the step
+  /// completed before this one; the fluid checkpoints on it.
+  void send(std::span<const double> positions, std::span<const double> forces,
+            StepControl control = {});
 
   /// @brief Receive u~ = J u (eqs. 49-50) at this rank's nodes, dim per node.
   ///
@@ -59,10 +64,16 @@ class SolidCoupling {
   /// (transport.exchange_timeout), or when a node received no velocity or two.
   void receive_velocities(std::span<double> velocities);
 
+  /// @brief The fluid's control from the last receive_velocities(): its decision (checkpoint,
+  /// stop) after the step whose velocities these are. The same on every solid rank.
+  StepControl partner_control() const { return partner_control_; }
+
   /// @brief End the coupling: tell every fluid rank (BYE), wait for the fluid's BYE and for every
   /// message to have left. Throws on a timeout.
-  /// @note Collective over participant.comm().
-  void finalize();
+  /// control: a stop agreed after the last step (sent with BYE, so that the fluid stops too, and
+  /// checkpoints when control.checkpoint); {} for the normal end. @note Collective over
+  /// participant.comm().
+  void finalize(StepControl control = {});
 
   /// Number of completed send/receive_velocities pairs.
   std::int64_t step() const { return step_; }
@@ -76,6 +87,7 @@ class SolidCoupling {
   Participant& participant_;
   std::unique_ptr<State> state_;
   std::int64_t step_ = 0;
+  StepControl partner_control_{};
 };
 
 }  // namespace fsi::coupler
