@@ -10,6 +10,7 @@
 #include "fsi/common/config.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/fluid/coupled_fluid_driver.hpp"
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/fluid_program.hpp"
@@ -38,6 +39,11 @@ int main(int argc, char** argv) {
                                              std::vector<std::string>(argv, argv + argc));
       }
     }
+  } catch (const fsi::common::RunStopped& e) {
+    // A clean stop by SIGINT/SIGTERM, checkpoint written: the shell's 128 + signal.
+    if (rank == 0)
+      std::cerr << "fluid: " << e.what() << std::endl;
+    code = e.exit_code();
   } catch (const fsi::common::Error& e) {
     // User errors are raised on every rank alike (collective checks): rank 0 reports.
     if (rank == 0)

@@ -15,9 +15,11 @@
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/coupler/participant.hpp"
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/coupled_time_step.hpp"
+#include "fsi/fluid/fluid_checkpoint.hpp"
 #include "fsi/fluid/fluid_config.hpp"
 
 namespace fsi::fluid {
@@ -141,6 +143,17 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   common::log::info("fluid mesh: ", mesh.num_global_nodes, " nodes, ", mesh.num_global_cells,
                     " cells on ", common::comm_size(comm), " rank(s)");
   FluidSolver solver(mesh, configs.fluid, &timers);
+  // Checkpoints and stops (agreed with the solid each step), and the state a restart resumes:
+  // before the handshake, which compares the restart steps of both programs.
+  const std::string config_hash = common::config_fingerprint(configs.doc.resolved_yaml());
+  common::RunGuard guard(comm, configs.fluid.checkpoint, run.path(),
+                         {.program = "fluid", .config_hash = config_hash});
+  std::vector<double> force;
+  if (cli.restart_dir) {
+    force.assign(static_cast<std::size_t>(solver.dim()) * mesh.num_local_nodes(), 0.0);
+    restore_fluid_state(*cli.restart_dir, config_hash, solver, force, "solid");
+    solver.set_body_force(force);
+  }
 
   const TimeStepProposal proposal = propose_time_step(solver, configs.fluid, configs.coupled);
   const AgreedTimeStep agreed =
@@ -149,14 +162,16 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
 
   coupler::FluidCouplingSettings cs;
   cs.shared = shared_settings(agreed.dt, configs.fluid, configs.coupled.transport.kind);
+  cs.shared.set("restart_step", solver.steps());  // the solid's must be the same
   cs.location = configs.coupled.location;
   coupler::FluidCoupling coupling(me, mesh, cs);
   common::log::info("coupled with ", coupling.num_solid_nodes(),
                     " solid nodes; the solid decides the number of steps (to t = ",
                     configs.fluid.time.end_time, " s)");
 
+  const bool restarted = cli.restart_dir.has_value();
   CoupledFluidLoop loop(solver, coupling, configs.coupled, agreed.dt, configs.fluid.time.end_time,
-                        run, timers);
+                        run, timers, guard, std::move(force), restarted);
   loop.run();
   common::log::info("timings:\n", timers.table(comm));
 
@@ -186,6 +201,8 @@ int run_coupled_fluid(const common::cli::Options& cli,
   coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
   try {
     return run_connected(me, configs, cli, command_line);
+  } catch (const common::RunStopped&) {
+    throw;  // an agreed stop: the coupling has ended cleanly, the solid stops too
   } catch (const std::exception& e) {
     me.abort_partner(e.what());
     throw;

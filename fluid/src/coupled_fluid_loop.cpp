@@ -1,6 +1,7 @@
 // The fluid side of seed Algorithm 1, step by step (see coupled_fluid_loop.hpp).
 #include "coupled_fluid_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
 #include "fsi/common/reductions.hpp"
+#include "fsi/fluid/fluid_checkpoint.hpp"
 
 namespace fsi::fluid {
 namespace {
@@ -37,35 +39,57 @@ double speed_bound(const FluidSolver& solver) {
 
 CoupledFluidLoop::CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& coupling,
                                    const CoupledFluidSettings& settings, double dt, double end_time,
-                                   const common::RunDirectory& run, common::Timers& timers)
+                                   const common::RunDirectory& run, common::Timers& timers,
+                                   common::RunGuard& guard, std::vector<double> force,
+                                   bool restarted)
     : solver_(solver),
       coupling_(coupling),
       settings_(settings),
       dt_(dt),
       timers_(timers),
-      force_(static_cast<std::size_t>(solver.dim()) * solver.mesh().num_local_nodes(), 0.0),
+      guard_(guard),
+      force_(force.empty() ? std::vector<double>(static_cast<std::size_t>(solver.dim()) *
+                                                     solver.mesh().num_local_nodes(),
+                                                 0.0)
+                           : std::move(force)),
       max_speed_(speed_bound(solver)),
       fields_(solver.mesh(), run.path(), "fluid"),
       series_(solver.mesh().comm, run.path() / kFluidSeriesFile,
               {"time", "body_drag", "body_lift", "kinetic_energy"}),
       // Plain progress lines, never a live bar: the two programs share one terminal, and mpirun
       // gives each a pty, so a bar from each would overwrite the other's.
-      progress_(solver.mesh().comm, {.label = "fluid", .t_start = 0.0, .t_end = end_time, .live = false}) {
+      progress_(solver.mesh().comm,
+                // (a restart at the end: the solid refuses it after the handshake)
+                {.label = "fluid",
+                 .t_start = solver.time(),
+                 .t_end = std::max(end_time, solver.time() + dt),
+                 .live = false}) {
   if (!settings.body_boundaries.empty()) {
     const auto forces = body_force_settings(settings, solver.dim());
     body_.emplace(solver.mesh(), solver.boundary_state(), forces, solver.config().fluid.density);
     solver_.request_reaction(body_->mask());
   }
   write_fields();
-  record();
+  // A restarted run's body reaction of its first row is not stored: the series continues after
+  // the restart step (the earlier run holds the rows up to it).
+  if (!restarted)
+    record();
 }
 
 void CoupledFluidLoop::run() {
   while (true) {
+    bool more = false;
     {
       common::ScopedTimer t(timers_, "coupling receive");
-      if (!coupling_.receive())
-        break;  // the solid has finalized: the run is over
+      more = coupling_.receive();
+    }
+    const coupler::StepControl agreed = coupling_.partner_control();
+    follow(agreed);
+    if (!more) {
+      // The solid has finalized: the run is over, or both were stopped after the last step.
+      if (agreed.stop_signal != 0)
+        stop(agreed);
+      break;
     }
     step();
     const std::int64_t n = solver_.steps();
@@ -104,11 +128,37 @@ void CoupledFluidLoop::step() {
       solver_.steps() % settings_.stability_check_every == 0) {
     check_convective_limit();
   }
+  // This program's checkpoint/stop decision goes to the solid with the velocities; the agreed
+  // one (the solid's OR this) comes back with the next STEP or BYE and is followed then, so that
+  // both programs write and stop after the same step.
+  const common::RunGuard::Decision mine = guard_.after_step(solver_.steps());
   {
     // Algorithm 1, line 10: u~ = J u^{n+1} at the solid nodes (J evaluated at x^n), to the solid.
     common::ScopedTimer t(timers_, "coupling send");
-    coupling_.send_velocities(solver_.velocity());
+    coupling_.send_velocities(solver_.velocity(),
+                              coupler::StepControl{mine.checkpoint, mine.stop.signal});
   }
+}
+
+void CoupledFluidLoop::follow(const coupler::StepControl& agreed) {
+  if (!agreed.checkpoint)
+    return;
+  // The state after the step the control is for: nothing has stepped since (receive() only
+  // located the solid's new positions).
+  common::ScopedTimer t(timers_, "checkpoint");
+  common::CheckpointWriter w = guard_.begin_checkpoint(solver_.steps(), solver_.time());
+  write_fluid_state(w, solver_, force_);
+  guard_.commit_checkpoint(w);
+}
+
+void CoupledFluidLoop::stop(const coupler::StepControl& agreed) {
+  {
+    common::ScopedTimer t(timers_, "coupling finalize");
+    coupling_.finalize();
+  }
+  fields_.close();
+  progress_.finish(solver_.steps(), solver_.time());
+  guard_.stop(common::StopRequest{agreed.stop_signal}, solver_.steps(), solver_.time());
 }
 
 void CoupledFluidLoop::check_flow() {

@@ -9,6 +9,7 @@
 #include "fsi/common/progress.hpp"
 #include "fsi/common/qoi_writer.hpp"
 #include "fsi/common/run_directory.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/common/timer.hpp"
 #include "fsi/common/xdmf_writer.hpp"
 #include "fsi/coupler/fluid_coupling.hpp"
@@ -21,14 +22,19 @@ namespace fsi::fluid {
 class CoupledFluidLoop {
  public:
   /// @brief Prepare the outputs (fluid.xdmf, fluid-qoi.csv), the body reaction and the checks.
+  /// `guard` decides the checkpoints and stops (agreed with the solid through the coupling);
+  /// `force` is the spread coupling force to start from (a restart's; empty: zero), and a
+  /// restarted run (`restarted`) continues the series after its step.
   /// @note Collective over the fluid's communicator.
   CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& coupling,
                    const CoupledFluidSettings& settings, double dt, double end_time,
-                   const common::RunDirectory& run, common::Timers& timers);
+                   const common::RunDirectory& run, common::Timers& timers, common::RunGuard& guard,
+                   std::vector<double> force = {}, bool restarted = false);
 
   /// @brief Step until the solid finalizes (it owns the end time), then finalize the coupling.
-  /// Throws fsi::common::Error on every fluid rank when the flow diverges or outgrows dt.
-  /// @note Collective.
+  /// Throws fsi::common::Error on every fluid rank when the flow diverges or outgrows dt, and
+  /// RunStopped (checkpoint written, coupling finalized) when either program was stopped by a
+  /// signal. @note Collective.
   void run();
 
   std::int64_t steps() const { return solver_.steps(); }
@@ -39,12 +45,15 @@ class CoupledFluidLoop {
   void check_convective_limit();  ///< the current stable step against dt, every N steps
   void record();                  ///< a fluid-qoi.csv row
   void write_fields();            ///< an XDMF step
+  void follow(const coupler::StepControl& agreed);  ///< the agreed checkpoint (stops: run())
+  void stop(const coupler::StepControl& agreed);    ///< end the coupling, throw RunStopped
 
   FluidSolver& solver_;
   coupler::FluidCoupling& coupling_;
   const CoupledFluidSettings& settings_;
   const double dt_;
   common::Timers& timers_;
+  common::RunGuard& guard_;
   std::vector<double> force_;
   std::optional<ReactionForces> body_;
   double max_speed_ = 0.0;

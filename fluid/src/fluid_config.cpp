@@ -377,6 +377,8 @@ FluidConfig read_fluid_config(Block root, const std::filesystem::path& config_fi
           .doc("stop when 1/2 int |u|^2 exceeds this (0: 1/2 |Omega| max_speed^2 / 100)")
           .non_negative()
           .or_default(0.0);
+  c.checkpoint = common::read_checkpoint_settings(
+      root.block("checkpoint").doc("checkpoints for --restart (docs/operations.md)").or_empty());
   return c;
 }
 

@@ -2,6 +2,7 @@
 #include "fsi/fluid/fluid_program.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -13,10 +14,13 @@
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/progress.hpp"
 #include "fsi/common/qoi_writer.hpp"
+#include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/common/summary_writer.hpp"
 #include "fsi/common/timer.hpp"
 #include "fsi/common/xdmf_writer.hpp"
+#include "fsi/fluid/fluid_checkpoint.hpp"
 #include "fsi/fluid/fluid_config.hpp"
 #include "fsi/fluid/fluid_quantities.hpp"
 #include "fsi/fluid/fluid_solver.hpp"
@@ -68,6 +72,17 @@ double choose_dt(const FluidSolver& solver, const TimeSettings& time) {
   if (time.dt_max > 0)
     dt = std::min(dt, time.dt_max);
   return dt;
+}
+
+// Peak resident set of this process (VmHWM of /proc/self/status), MB; 0 where unavailable.
+double peak_resident_megabytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0)
+      return std::stod(line.substr(6)) / 1024.0;  // kB
+  }
+  return 0.0;
 }
 
 }  // namespace
@@ -132,6 +147,12 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   } else {
     info("time step: adaptive, safety ", config.time.safety, " x the current limit");
   }
+  // Checkpoints and the stop signals; a restart resumes the state before any output is written.
+  const std::string config_hash = common::config_fingerprint(doc.resolved_yaml());
+  common::RunGuard guard(comm, config.checkpoint, run.path(),
+                         {.program = "fluid", .config_hash = config_hash});
+  if (options.restart_dir)
+    restore_fluid_state(*options.restart_dir, config_hash, solver);
   StabilityMonitor monitor(solver, config.stability);
   info("stability bounds: max |u| ", monitor.max_speed(), " m/s, max kinetic energy ",
        monitor.max_kinetic_energy());
@@ -144,7 +165,6 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   const double t_end = config.time.end_time;
   const std::int64_t fixed_steps =
       config.time.dt ? static_cast<std::int64_t>(std::ceil(t_end / *config.time.dt - 1e-9)) : -1;
-  common::Progress progress(comm, {.label = "fluid", .t_start = 0.0, .t_end = t_end});
   double dt_min = HUGE_VAL, dt_max = 0, dt_sum = 0;
   auto done = [&] {
     if (config.time.max_steps > 0 && solver.steps() >= config.time.max_steps)
@@ -153,6 +173,13 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
       return solver.steps() >= fixed_steps;
     return solver.time() >= t_end * (1 - 1e-12);
   };
+  FSI_CHECK(!options.restart_dir || !done(),
+            "--restart: the checkpoint is at step "
+                << solver.steps() << ", t = " << solver.time()
+                << " s, the end of this run (time.end_time = " << t_end << " s, time.max_steps = "
+                << config.time.max_steps << "): raise time.end_time (or time.max_steps) to run on");
+  common::Progress progress(comm, {.label = "fluid", .t_start = solver.time(), .t_end = t_end});
+  const std::int64_t first_step = solver.steps();
   while (!done()) {
     {
       common::ScopedTimer t(timers, "time step");
@@ -174,6 +201,18 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
       write_fields(fields, solver, config.output.vorticity);
     }
     progress.update(solver.steps(), solver.time());
+    // Last in the step, so that a checkpoint holds a state whose outputs are written.
+    const common::RunGuard::Decision decision = guard.after_step(solver.steps());
+    if (decision.checkpoint) {
+      common::ScopedTimer t(timers, "checkpoint");
+      common::CheckpointWriter w = guard.begin_checkpoint(solver.steps(), solver.time());
+      write_fluid_state(w, solver);
+      guard.commit_checkpoint(w);
+    }
+    if (decision.stop) {
+      fields.close();
+      guard.stop(decision.stop, solver.steps(), solver.time());  // throws RunStopped
+    }
   }
   progress.finish(solver.steps(), solver.time());
   if (config.output.every == 0 || solver.steps() % config.output.every != 0) {
@@ -188,8 +227,9 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   summary.set("wall_time_s", timers.wall_s());
   summary.set("steps", solver.steps());
   summary.set("end_time", solver.time());
-  summary.set("dt", solver.steps() > 0 ? dt_sum / static_cast<double>(solver.steps()) : 0.0);
-  summary.set("dt_min", solver.steps() > 0 ? dt_min : 0.0);
+  const std::int64_t taken = solver.steps() - first_step;  // by this run (a restart resumes)
+  summary.set("dt", taken > 0 ? dt_sum / static_cast<double>(taken) : 0.0);
+  summary.set("dt_min", taken > 0 ? dt_min : 0.0);
   summary.set("dt_max", dt_max);
   summary.set("nodes", mesh.num_global_nodes);
   summary.set("cells", cells);
@@ -204,8 +244,28 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   summary.set("pressure_iterations_max", stats.max_iterations);
   summary.set("pressure_residual_max", stats.max_relative_residual);
   summary.set("pressure_setup_s", stats.setup_seconds);
+  // Speed: the time step and its parts from the timers (maximum over ranks), peak memory.
+  const auto rows = timers.rows(comm);
+  auto total = [&](const std::string& path) {
+    for (const auto& row : rows) {
+      if (row.path == path)
+        return row.total_s;
+    }
+    return 0.0;
+  };
+  const double step_s = total("time step");
   const std::int64_t node_steps = solver.steps() * mesh.num_global_nodes;
-  summary.set("us_per_step_per_node", node_steps > 0 ? 1e6 * timers.wall_s() / node_steps : 0.0);
+  summary.set("us_per_step_per_node", node_steps > 0 ? 1e6 * step_s / node_steps : 0.0);
+  if (step_s > 0) {
+    summary.set("pressure_solve_share", total("time step/pressure solve") / step_s);
+    summary.set(
+        "assembly_share",
+        (total("time step/momentum assembly") + total("time step/projection assembly")) / step_s);
+    summary.set("halo_exchange_share", total("time step/halo exchange") / step_s);
+  }
+  const double peak_mb = common::global_sum(comm, peak_resident_megabytes());
+  summary.set("peak_memory_mb", peak_mb);
+  summary.set("bytes_per_node", 1e6 * peak_mb / static_cast<double>(mesh.num_global_nodes));
   summary.write(comm, run.path() / "summary.yaml");
   for (const auto& line : quantities.report_lines()) info(line);
   info("wrote ", (run.path() / "summary.yaml").string(), ", qoi.csv, fluid.xdmf");

@@ -89,6 +89,18 @@ void FluidSolver::set_velocity(std::span<const double> u) {
   halo_->forward(u_, dim());
 }
 
+void FluidSolver::restore(std::span<const double> u, std::span<const double> phi, double time,
+                          std::int64_t steps, double last_dt) {
+  FSI_CHECK(u.size() == u_.size() && phi.size() == phi_.size(),
+            "restore: " << u.size() << " velocity and " << phi.size() << " pressure values, this "
+                        << "mesh needs " << u_.size() << " and " << phi_.size());
+  std::copy(u.begin(), u.end(), u_.begin());
+  std::copy(phi.begin(), phi.end(), phi_.begin());
+  time_ = time;
+  steps_ = steps;
+  last_dt_ = last_dt;
+}
+
 void FluidSolver::set_body_force(std::span<const double> nodal_force) {
   if (nodal_force.empty()) {
     body_force_.clear();

@@ -10,6 +10,7 @@
 #include "fsi/common/config.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/solid/coupled_solid_driver.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/solid_run.hpp"
@@ -51,6 +52,16 @@ int main(int argc, char** argv) {
                  ? fsi::solid::run_coupled_solid(options, command_line)
                  : fsi::solid::run_solid(options, command_line, MPI_COMM_WORLD);
     }
+  } catch (const fsi::common::RunStopped& e) {
+    // A clean stop by SIGINT/SIGTERM, checkpoint written: the shell's 128 + signal.
+    // In a coupled run the solid's ranks follow the fluid's in MPI_COMM_WORLD: its first rank
+    // reports through the log, configured on the solid's own communicator.
+    if (rank == 0) {
+      std::cerr << "solid: " << e.what() << std::endl;
+    } else {
+      fsi::common::log::write(fsi::common::log::Level::info, e.what());
+    }
+    code = e.exit_code();
   } catch (const fsi::common::Error& e) {
     // User errors and failed steps are raised on every rank alike (the solid is replicated).
     if (rank == 0) {

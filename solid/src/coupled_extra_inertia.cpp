@@ -27,6 +27,16 @@ ExtraInertia::ExtraInertia(std::span<const double> lumped_mass, std::span<const 
   force_.assign(lumped_mass.size(), 0.0);
 }
 
+void ExtraInertia::restore(std::span<const double> previous_velocity,
+                           std::span<const double> force) {
+  FSI_CHECK(previous_velocity.size() == excess_mass_.size() && force.size() == excess_mass_.size(),
+            "extra inertia restart: " << previous_velocity.size() << " velocities and "
+                                      << force.size() << " forces for " << excess_mass_.size()
+                                      << " unknowns");
+  std::copy(previous_velocity.begin(), previous_velocity.end(), previous_velocity_.begin());
+  std::copy(force.begin(), force.end(), force_.begin());
+}
+
 void ExtraInertia::update(std::span<const double> velocity, double dt) {
   FSI_ASSERT(velocity.size() == excess_mass_.size(),
              "velocity has " << velocity.size() << " values for " << excess_mass_.size());

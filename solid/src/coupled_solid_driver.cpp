@@ -17,6 +17,7 @@
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/common/summary_writer.hpp"
 #include "fsi/coupler/participant.hpp"
 #include "fsi/solid/coupled_critical_step.hpp"
@@ -146,6 +147,14 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
       agree_time_step(proposal, c.coupled.transport.kind, c.coupled.check_time_step);
   common::log::info("time step: ", agreed.explanation);
 
+  // Checkpoints and stops (agreed with the fluid each step), and the state a restart resumes.
+  const std::string config_hash = common::config_fingerprint(c.doc.resolved_yaml());
+  common::RunGuard guard(comm, c.solid.checkpoint, run.path(),
+                         {.program = "solid", .config_hash = config_hash});
+  std::optional<CoupledSolidRestart> restart;
+  if (cli.restart_dir)
+    restart = read_coupled_solid_restart(comm, *cli.restart_dir, config_hash, model);
+
   std::vector<std::int64_t> ids;
   if (common::comm_rank(comm) == 0) {
     ids.resize(static_cast<std::size_t>(model.num_nodes()));
@@ -153,6 +162,9 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   }
   coupler::SolidCouplingSettings cs;
   cs.shared = shared_settings(agreed.dt, c);
+  // Both programs must resume from the same step: a mismatch fails the handshake on both sides,
+  // naming both steps.
+  cs.shared.set("restart_step", restart ? restart->step : std::int64_t{0});
   coupler::SolidCoupling coupling(me, model.dim(), ids, cs);
 
   CoupledSolidRunSettings rs;
@@ -174,13 +186,20 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   common::log::info("coupled with ", coupling.num_fluid_ranks(), " fluid rank(s): ", rs.steps,
                     " steps of ", rs.dt, " s to t = ", rs.steps * rs.dt, " s");
 
-  CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers);
+  FSI_CHECK(!restart || restart->step < rs.steps, "--restart: the checkpoint is at step "
+                                                      << restart->step << ", the end of this run ("
+                                                      << rs.steps
+                                                      << " steps): raise time.end_time to run on");
+  CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers, guard,
+                        restart ? &*restart : nullptr);
   loop.run();
   write_solid_summary(comm, run, model, critical, loop, timers, relaxation);
   {
     common::ScopedTimer t(timers, "coupling finalize");
-    coupling.finalize();
+    coupling.finalize(loop.last_control());  // the fluid writes the final checkpoint on request
   }
+  if (loop.last_control().checkpoint)
+    loop.write_checkpoint();
   common::log::info("timings:\n", timers.table(comm));
   return 0;
 }
@@ -193,6 +212,8 @@ int run_coupled_solid(const common::cli::Options& cli,
   coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
   try {
     return run_connected(me, configs, cli, command_line);
+  } catch (const common::RunStopped&) {
+    throw;  // an agreed stop: the coupling has ended cleanly, the fluid stops too
   } catch (const std::exception& e) {
     me.abort_partner(e.what());
     throw;

@@ -7,6 +7,7 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
 #include "fsi/common/mpi_utils.hpp"
+#include "fsi/solid/solid_checkpoint.hpp"
 
 namespace fsi::solid {
 namespace {
@@ -30,21 +31,27 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
                                    coupler::SolidCoupling& coupling,
                                    const std::vector<PointSettings>& points,
                                    const CoupledSolidRunSettings& run,
-                                   const common::RunDirectory& dir, common::Timers& timers)
+                                   const common::RunDirectory& dir, common::Timers& timers,
+                                   common::RunGuard& guard, const CoupledSolidRestart* restart)
     : comm_(comm),
       root_(common::comm_rank(comm) == 0),
       model_(model),
       coupling_(coupling),
       run_(run),
       timers_(timers),
+      guard_(guard),
       flag_force_(static_cast<std::size_t>(model.dim()), 0.0),
       // Plain progress lines, never a live bar: the two programs share one terminal, and mpirun
       // gives each a pty, so a bar from each would overwrite the other's.
-      progress_(comm,
-                {.label = "solid", .t_start = 0.0, .t_end = run.dt * run.steps, .live = false}) {
+      progress_(comm, {.label = "solid",
+                       .t_start = restart ? run.dt * static_cast<double>(restart->step) : 0.0,
+                       .t_end = run.dt * run.steps,
+                       .live = false}) {
   for (const PointSettings& p : points) {
     probes_.push_back(locate_point(model.mesh(), p.name, p.x, p.where));
   }
+  if (restart)
+    step_ = restart->step;
   if (!root_)
     return;
   solid_.emplace(model);
@@ -60,8 +67,18 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
   fields_ = std::make_unique<common::XdmfWriter>(MPI_COMM_SELF, dir.path(), "solid", model.mesh());
   series_ = std::make_unique<common::QoiWriter>(MPI_COMM_SELF, dir.path() / "solid-qoi.csv",
                                                 series_columns(probes_, model.dim()));
+  if (restart) {
+    // The state after step n as it was (d^n, u~^n, g^n); the flag force of that row is not
+    // stored, so the series continues with step n + 1 (the earlier run holds rows up to n).
+    solid_->restore(restart->displacement, time(), static_cast<long>(step_));
+    velocity_ = restart->velocity;
+    previous_velocity_ = restart->velocity;
+    if (extra_)
+      extra_->restore(restart->velocity, restart->extra_force);
+  }
   write_fields();
-  record();
+  if (!restart)
+    record();
 }
 
 CoupledSolidLoop::~CoupledSolidLoop() = default;
@@ -74,15 +91,56 @@ void CoupledSolidLoop::run() {
     if (run_.output_every > 0 && step_ % run_.output_every == 0)
       write_fields();
     progress_.update(step_, time());
+    decide();
   }
   const bool written = run_.output_every > 0 && step_ % run_.output_every == 0;
   if (step_ > 0 && !written)
     write_fields();
+  close_outputs();
+  progress_.finish(step_, time());
+}
+
+void CoupledSolidLoop::close_outputs() {
   if (root_) {
     fields_->close();
     series_.reset();  // closes solid-qoi.csv before the fluid, released by finalize, reads it
   }
-  progress_.finish(step_, time());
+}
+
+// Both programs checkpoint and stop after the same step: this solid's decision ORed with the
+// fluid's (sent with this step's velocities). The fluid learns the result from the next STEP and
+// writes its checkpoint before it answers; this one is written once the answer is in (step()),
+// or after the BYE exchange of a stop or of the end.
+void CoupledSolidLoop::decide() {
+  const common::RunGuard::Decision mine = guard_.after_step(step_);
+  agreed_ = coupler::StepControl{mine.checkpoint, mine.stop.signal} | coupling_.partner_control();
+  if (agreed_.stop_signal == 0)
+    return;
+  close_outputs();
+  {
+    common::ScopedTimer t(timers_, "coupling finalize");
+    coupling_.finalize(agreed_);
+  }
+  if (agreed_.checkpoint)
+    write_checkpoint();
+  guard_.stop(common::StopRequest{agreed_.stop_signal}, step_, time());  // throws RunStopped
+}
+
+void CoupledSolidLoop::write_checkpoint() {
+  common::ScopedTimer t(timers_, "checkpoint");
+  const std::int64_t nodes = model_.num_nodes();
+  const int dim = model_.dim();
+  common::CheckpointWriter w = guard_.begin_checkpoint(step_, time());
+  // Rank 0 holds the solid and writes; the other ranks only take part in the collective writes.
+  std::vector<double> no_extra;
+  if (root_ && !extra_)
+    no_extra.assign(velocity_.size(), 0.0);
+  const std::span<const double> none;
+  write_nodal(w, comm_, "displacement", root_ ? solid_->displacement() : none, nodes, dim);
+  write_nodal(w, comm_, "velocity", velocity_, nodes, dim);
+  write_nodal(w, comm_, "extra_inertia_force",
+              root_ && extra_ ? extra_->force() : std::span<const double>(no_extra), nodes, dim);
+  guard_.commit_checkpoint(w);
 }
 
 void CoupledSolidLoop::step() {
@@ -94,16 +152,22 @@ void CoupledSolidLoop::step() {
       for (std::size_t i = 0; i < sent_.size(); ++i) {
         sent_[i] = f[i] + (extra_ ? extra_->force()[i] : 0.0);
       }
-      coupling_.send(solid_->positions(), sent_);
+      coupling_.send(solid_->positions(), sent_, agreed_);
     } else {
-      coupling_.send({}, {});
+      coupling_.send({}, {}, agreed_);
     }
   }
   {
     // Algorithm 1, line 10: u~^{n+1} = J u^{n+1} at the solid nodes.
     common::ScopedTimer t(timers_, "coupling receive");
-    coupling_.receive_velocities(velocity_);
+    incoming_.resize(velocity_.size());
+    coupling_.receive_velocities(incoming_);
   }
+  // The fluid has written its checkpoint of step n before these velocities: now this one, of
+  // the state still at step n (u~^n in velocity_).
+  if (agreed_.checkpoint)
+    write_checkpoint();
+  velocity_.swap(incoming_);
   check_velocity();
   advance();
   ++step_;

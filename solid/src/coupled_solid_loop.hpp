@@ -15,9 +15,11 @@
 #include "fsi/common/progress.hpp"
 #include "fsi/common/qoi_writer.hpp"
 #include "fsi/common/run_directory.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/common/timer.hpp"
 #include "fsi/common/xdmf_writer.hpp"
 #include "fsi/coupler/solid_coupling.hpp"
+#include "fsi/coupler/step_control.hpp"
 #include "fsi/solid/coupled_extra_inertia.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/fsi_solid.hpp"
@@ -36,19 +38,46 @@ struct CoupledSolidRunSettings {
   std::int64_t qoi_every = 1;
 };
 
+/// @brief The state a coupled solid resumes from (coupled_solid_checkpoint.cpp), on every rank.
+struct CoupledSolidRestart {
+  std::int64_t step = 0;
+  std::vector<double> displacement;  ///< d^n
+  std::vector<double> velocity;      ///< u~^n, the last interpolated fluid velocity
+  std::vector<double> extra_force;   ///< g^n of the extra inertia
+};
+
+/// @brief Read the checkpoint `--restart PATH` names. @note Collective over comm.
+CoupledSolidRestart read_coupled_solid_restart(MPI_Comm comm, const std::filesystem::path& path,
+                                               const std::string& config_hash,
+                                               const SolidModel& model);
+
 class CoupledSolidLoop {
  public:
   /// @brief Prepare the state (FsiSolid, extra inertia) on rank 0 and the outputs (solid.xdmf,
   /// solid-qoi.csv). `points` are located in the model's mesh; the first is the tip.
   /// @note Collective over comm (the solid program's communicator).
+  /// With `restart`, the state resumes there (and the series continues after its step).
+  /// `guard` decides the checkpoints and stops, agreed with the fluid's through the coupling.
   CoupledSolidLoop(MPI_Comm comm, const SolidModel& model, coupler::SolidCoupling& coupling,
                    const std::vector<PointSettings>& points, const CoupledSolidRunSettings& run,
-                   const common::RunDirectory& dir, common::Timers& timers);
+                   const common::RunDirectory& dir, common::Timers& timers, common::RunGuard& guard,
+                   const CoupledSolidRestart* restart = nullptr);
   ~CoupledSolidLoop();
 
   /// @brief Take every step, then close the series (the fluid joins it once the coupling ends).
-  /// Throws fsi::common::Error on every solid rank when a check fails. @note Collective.
+  /// Throws fsi::common::Error on every solid rank when a check fails, and RunStopped (coupling
+  /// finalized, checkpoint written) when either program was stopped by a signal. @note Collective.
   void run();
+
+  /// @brief The agreed control of the last step, for the BYE of the normal end (the fluid
+  /// writes the final checkpoint when it asks for one).
+  coupler::StepControl last_control() const { return agreed_; }
+
+  /// @brief Write the checkpoint of the state after the last step. Called once the fluid has
+  /// written its own of the same step (it does on the control it receives), so that a crash in
+  /// between leaves the solid behind, never ahead (restore_fluid_state pairs them). @note
+  /// Collective.
+  void write_checkpoint();
 
   std::int64_t steps() const { return step_; }
   double time() const { return static_cast<double>(step_) * run_.dt; }
@@ -60,6 +89,8 @@ class CoupledSolidLoop {
   void flag_force(std::span<const double> sent);
   void record();
   void write_fields();
+  void decide();  ///< after a step: agree on the checkpoint and stop with the fluid
+  void close_outputs();
 
   MPI_Comm comm_;
   bool root_;  ///< rank 0: holds the solid
@@ -67,6 +98,9 @@ class CoupledSolidLoop {
   coupler::SolidCoupling& coupling_;
   CoupledSolidRunSettings run_;
   common::Timers& timers_;
+  common::RunGuard& guard_;
+  coupler::StepControl agreed_{};  ///< of the last step: sent with the next STEP or the BYE
+  std::vector<double> incoming_;   ///< the next step's velocities, before the checkpoint
   std::optional<FsiSolid> solid_;
   std::optional<ExtraInertia> extra_;
   std::vector<PointProbe> probes_;

@@ -35,6 +35,12 @@ void FsiSolid::set_displacement(std::span<const double> d) {
   }
 }
 
+void FsiSolid::restore(std::span<const double> d, double time, long steps) {
+  set_displacement(d);
+  time_ = time;
+  steps_ = steps;
+}
+
 void FsiSolid::advance(std::span<const double> velocity, double dt) {
   FSI_CHECK(velocity.size() == d_.size(), "FSI solid: " << velocity.size()
                                                         << " velocity values for " << d_.size()

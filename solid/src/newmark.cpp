@@ -78,6 +78,20 @@ void NewmarkIntegrator::initialize(std::span<const double> d0, std::span<const d
   mass_solver.solve(rhs_, a_);
 }
 
+void NewmarkIntegrator::restore(std::span<const double> d, std::span<const double> v,
+                                std::span<const double> a, double time, long steps) {
+  const std::size_t n = d_.size();
+  FSI_CHECK(d.size() == n && v.size() == n && a.size() == n,
+            "Newmark restart state has " << d.size() << " displacements, " << v.size()
+                                         << " velocities and " << a.size()
+                                         << " accelerations; expected " << n << " each");
+  std::copy(d.begin(), d.end(), d_.begin());
+  std::copy(v.begin(), v.end(), v_.begin());
+  std::copy(a.begin(), a.end(), a_.begin());
+  time_ = time;
+  steps_ = steps;
+}
+
 const NewtonReport& NewmarkIntegrator::step(double dt) {
   FSI_CHECK(std::isfinite(dt) && dt > 0.0, "Newmark step: dt must be > 0 (got " << dt << ")");
   const double beta = newmark_.beta;
@@ -118,7 +132,7 @@ const NewtonReport& NewmarkIntegrator::step(double dt) {
   std::ostringstream label;
   label << "step " << steps_ + 1;
   report_ = newton_solve(residual, d_next_, newton_, model_.force_scale(), model_.length_scale(),
-                         solver_, K_, label.str());
+                         solver_, K_, label.str(), timers_);
   FSI_CHECK(report_.converged, "Newmark step " << steps_ + 1 << " (t = " << time_ << " s to "
                                                << time_ + dt << " s) failed: " << report_.failure);
   for (std::size_t k = 0; k < n; ++k) {

@@ -1,6 +1,7 @@
 // The solid.yaml reader: each key is documented here, where it is read.
 #include "fsi/solid/solid_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fsi/common/error.hpp"
@@ -267,9 +268,16 @@ SolidConfig read_solid_config(Block root, const std::filesystem::path& config_fi
   c.mesh = read_mesh(root.block("mesh").doc("the solid mesh").required(), config_file);
   read_material(root.block("material").doc("hyperelastic material (seed eqs. 32-35)").required(),
                 c);
-  if (root.contains("body_force") || root.documenting()) {
-    c.conditions.body_force =
-        read_vector(root, "body_force", "body force per unit mass, e.g. gravity [0, -g]", "m/s^2");
+  const auto body_force = root.get<std::vector<double>>("body_force")
+                              .doc("body force per unit mass, e.g. gravity [0, -g] (default: none)")
+                              .unit("m/s^2")
+                              .optional();
+  if (body_force) {
+    root.check(body_force->size() == 2 || body_force->size() == 3, "body_force",
+               "must have 2 (2D) or 3 (3D) components");
+    std::copy(body_force->begin(),
+              body_force->begin() + std::min<std::size_t>(3, body_force->size()),
+              c.conditions.body_force.begin());
   }
   read_boundary_conditions(root, c.conditions);
   root.variant("analysis")
@@ -303,6 +311,10 @@ SolidConfig read_solid_config(Block root, const std::filesystem::path& config_fi
     r.value = item.get<double>("value").doc("its reference value").required();
     c.references.push_back(r);
   }
+  c.checkpoint = fsi::common::read_checkpoint_settings(
+      root.block("checkpoint")
+          .doc("checkpoints for --restart, dynamic and coupled runs (docs/operations.md)")
+          .or_empty());
   return c;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "fsi/common/config.hpp"
@@ -14,11 +15,13 @@
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/progress.hpp"
 #include "fsi/common/run_directory.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/common/summary_writer.hpp"
 #include "fsi/common/timer.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/newmark.hpp"
 #include "fsi/solid/periodic_statistics.hpp"
+#include "fsi/solid/solid_checkpoint.hpp"
 #include "fsi/solid/solid_config.hpp"
 #include "fsi/solid/solid_model.hpp"
 #include "fsi/solid/static_solver.hpp"
@@ -45,6 +48,9 @@ struct Run {
   int newton_max = 0;
   int newton_last = 0;
   std::map<std::string, double> results;  ///< the physical results, for the references
+  const fsi::common::RunDirectory& run_dir;
+  std::optional<std::filesystem::path> restart;  ///< --restart PATH (dynamic runs)
+  std::string config_hash;                       ///< of the resolved config, for checkpoints
 
   void set_result(const std::string& key, double value) {
     summary.set(key, value);
@@ -77,7 +83,7 @@ void run_static(Run& run) {
   ScopedTimer t(run.timers, "load steps");
   std::vector<double> d = run.d;
   const StaticReport report = solve_static(run.model, run.config.load_stepping, run.config.newton,
-                                           run.config.linear_solver, d, on_step);
+                                           run.config.linear_solver, d, on_step, &run.timers);
   run.summary.set("load_step_cuts", report.cuts);
   for (std::size_t p = 0; p < run.output.points().size(); ++p) {
     const std::vector<double> u = run.output.point_displacement(p, run.d);
@@ -123,6 +129,17 @@ void run_dynamic(Run& run) {
                                run.config.linear_solver);
   const std::vector<double> zero(run.model.num_dofs(), 0.0);
   integrator.initialize(zero, zero);
+  integrator.set_timers(&run.timers);
+  const auto nodes = static_cast<std::int64_t>(run.model.num_nodes());
+  const int dim = run.model.dim();
+  fsi::common::RunGuard guard(run.comm, run.config.checkpoint, run.run_dir.path(),
+                              {.program = "solid", .config_hash = run.config_hash});
+  if (run.restart) {
+    read_solid_restart(run.comm, *run.restart, run.config_hash,
+                       [&](const fsi::common::CheckpointReader& r) {
+                         restore_newmark_state(r, run.comm, integrator, nodes, dim);
+                       });
+  }
   auto write_row = [&](int iterations) {
     const double kinetic = integrator.kinetic_energy();
     const double strain = integrator.strain_energy();
@@ -133,8 +150,14 @@ void run_dynamic(Run& run) {
   };
   write_row(0);
   run.output.write_fields(0.0, integrator.displacement(), integrator.velocity());
-  fsi::common::Progress progress(run.comm, {.label = "solid", .t_start = 0.0, .t_end = dt * steps});
-  for (std::int64_t n = 1; n <= steps; ++n) {
+  FSI_CHECK(integrator.steps() < steps,
+            "--restart: the checkpoint is at step "
+                << integrator.steps() << ", t = " << integrator.time()
+                << " s, the end of this run (" << steps
+                << " steps): raise time.end_time (or time.max_steps) to run on");
+  fsi::common::Progress progress(
+      run.comm, {.label = "solid", .t_start = integrator.time(), .t_end = dt * steps});
+  for (std::int64_t n = integrator.steps() + 1; n <= steps; ++n) {
     const double h = std::min(dt, time.end_time - integrator.time());
     {
       ScopedTimer t(run.timers, "time steps");
@@ -151,6 +174,15 @@ void run_dynamic(Run& run) {
       run.output.write_fields(integrator.time(), d, integrator.velocity());
     }
     progress.update(n, integrator.time());
+    const fsi::common::RunGuard::Decision decision = guard.after_step(n);
+    if (decision.checkpoint) {
+      ScopedTimer t(run.timers, "checkpoint");
+      fsi::common::CheckpointWriter w = guard.begin_checkpoint(n, integrator.time());
+      write_newmark_state(w, run.comm, integrator, nodes, dim);
+      guard.commit_checkpoint(w);
+    }
+    if (decision.stop)
+      guard.stop(decision.stop, n, integrator.time());  // throws RunStopped
   }
   progress.finish(steps, integrator.time());
   dynamic_statistics(run);
@@ -179,6 +211,47 @@ void set_references(Run& run) {
     run.summary.set(r.key + "_reference", r.value);
     run.summary.set(r.key + "_error", (it->second - r.value) / std::abs(r.value));
   }
+}
+
+/// Mesh the .geo (quadratic cells, size h) into the run directory, or read the .msh.
+/// @note Collective over comm.
+fsi::common::Mesh load_solid_mesh(const SolidConfig& config,
+                                  const fsi::common::RunDirectory& run_dir, MPI_Comm comm,
+                                  fsi::common::Timers& timers) {
+  ScopedTimer t(timers, "mesh");
+  fsi::common::MeshSpec spec;
+  spec.file = config.mesh.file;
+  if (config.mesh.size) {
+    spec.parameters["h"] = *config.mesh.size;
+  }
+  spec.order = 2;
+  spec.output_dir = run_dir.path();
+  return fsi::common::load_mesh(spec, comm);
+}
+
+/// The run's bookkeeping keys, then summary.yaml (rank 0). @note Collective over run.comm.
+void write_summary(Run& run, const fsi::common::RunDirectory& run_dir,
+                   const std::filesystem::path& config_file) {
+  fsi::common::SummaryWriter& summary = run.summary;
+  summary.set("wall_time_s", run.timers.wall_s());
+  summary.set("steps", static_cast<std::int64_t>(run.steps));
+  if (run.config.analysis == AnalysisKind::static_equilibrium) {
+    summary.set("dt", 0.0);  // statics has load steps, not time steps
+  }
+  summary.set("nodes", static_cast<std::int64_t>(run.model.num_nodes()));
+  summary.set("elements", static_cast<std::int64_t>(run.model.num_cells()));
+  summary.set("unknowns", static_cast<std::int64_t>(run.model.num_dofs()));
+  summary.set("newton_iterations_total", static_cast<std::int64_t>(run.newton_total));
+  summary.set("newton_iterations_per_step",
+              run.steps > 0 ? static_cast<double>(run.newton_total) / run.steps : 0.0);
+  summary.set("newton_iterations_max", run.newton_max);
+  for (const auto& row : run.timers.rows(run.comm)) {
+    if (row.path == "time steps" || row.path == "load steps") {
+      summary.set("time_per_step_s", run.steps > 0 ? row.total_s / run.steps : 0.0);
+    }
+  }
+  summary.set("config_file", config_file.string());
+  summary.write(run.comm, run_dir.path() / "summary.yaml");
 }
 
 }  // namespace
@@ -211,19 +284,12 @@ int run_solid(const fsi::common::cli::Options& cli, const std::vector<std::strin
     run_dir.write_file("config.resolved.yaml", doc.resolved_yaml());
   }
 
-  fsi::common::Mesh mesh;
-  {
-    ScopedTimer t(timers, "mesh");
-    fsi::common::MeshSpec spec;
-    spec.file = config.mesh.file;
-    if (config.mesh.size) {
-      spec.parameters["h"] = *config.mesh.size;
-    }
-    spec.order = 2;
-    spec.output_dir = run_dir.path();
-    mesh = fsi::common::load_mesh(spec, comm);
-  }
+  const fsi::common::Mesh mesh = load_solid_mesh(config, run_dir, comm, timers);
   const bool dynamic = config.analysis == AnalysisKind::dynamic;
+  FSI_CHECK(dynamic || !cli.restart_dir,
+            cli.config_file.string()
+                << ": --restart needs a dynamic analysis (a static one writes no checkpoints; "
+                   "its load steps take seconds)");
   std::unique_ptr<SolidModel> model;
   std::vector<PointProbe> probes;
   {
@@ -248,30 +314,21 @@ int run_solid(const fsi::common::cli::Options& cli, const std::vector<std::strin
   fsi::common::SummaryWriter summary;
   summary.set("status", "running");
   summary.set("analysis", dynamic ? "dynamic" : "static");
-  Run run{comm, config, *model, output, timers, summary, std::vector<double>(model->num_dofs()),
-          0,    0,      0,      0,      {}};
-  auto finish_summary = [&]() {
-    summary.set("wall_time_s", timers.wall_s());
-    summary.set("steps", static_cast<std::int64_t>(run.steps));
-    if (!dynamic) {
-      summary.set("dt", 0.0);
-    }
-    summary.set("nodes", static_cast<std::int64_t>(model->num_nodes()));
-    summary.set("elements", static_cast<std::int64_t>(model->num_cells()));
-    summary.set("unknowns", static_cast<std::int64_t>(model->num_dofs()));
-    summary.set("newton_iterations_total", static_cast<std::int64_t>(run.newton_total));
-    summary.set("newton_iterations_per_step",
-                run.steps > 0 ? static_cast<double>(run.newton_total) / run.steps : 0.0);
-    summary.set("newton_iterations_max", run.newton_max);
-    const auto rows = timers.rows(comm);
-    for (const auto& row : rows) {
-      if (row.path == "time steps" || row.path == "load steps") {
-        summary.set("time_per_step_s", run.steps > 0 ? row.total_s / run.steps : 0.0);
-      }
-    }
-    summary.set("config_file", cli.config_file.string());
-    summary.write(comm, run_dir.path() / "summary.yaml");
-  };
+  Run run{comm,
+          config,
+          *model,
+          output,
+          timers,
+          summary,
+          std::vector<double>(model->num_dofs()),
+          0,
+          0,
+          0,
+          0,
+          {},
+          run_dir,
+          cli.restart_dir,
+          fsi::common::config_fingerprint(doc.resolved_yaml())};
   try {
     if (dynamic) {
       run_dynamic(run);
@@ -279,18 +336,21 @@ int run_solid(const fsi::common::cli::Options& cli, const std::vector<std::strin
       run_static(run);
     }
   } catch (const fsi::common::Error& e) {
+    // A stop by SIGINT/SIGTERM is no failure: its checkpoint resumes the run.
+    const bool stopped = dynamic_cast<const fsi::common::RunStopped*>(&e) != nullptr;
+    const char* status = stopped ? "stopped" : "failed";
     fsi::common::log::info("stopped after ", run.steps, " completed steps; ",
-                           run_dir.path().string(),
-                           " keeps their output (summary.yaml: status \"failed\")");
-    summary.set("status", "failed");
+                           run_dir.path().string(), " keeps their output (summary.yaml: status \"",
+                           status, "\")");
+    summary.set("status", status);
     summary.set("failure", e.what());
-    finish_summary();
+    write_summary(run, run_dir, cli.config_file);
     throw;
   }
   check_replicas_agree(comm, run.d);
   summary.set("status", "completed");
   set_references(run);
-  finish_summary();
+  write_summary(run, run_dir, cli.config_file);
   fsi::common::log::info("timings:\n", timers.table(comm));
   fsi::common::log::info("summary:\n", summary.text());
   return 0;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fsi/common/config_block.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/fluid/boundary_conditions.hpp"
 #include "fsi/fluid/butcher_tableau.hpp"
 #include "fsi/fluid/operator_forms.hpp"
@@ -117,6 +118,7 @@ struct FluidConfig {
   OutputSettings output;
   QuantitySettings quantities;
   StabilitySettings stability;
+  common::CheckpointSettings checkpoint;  ///< when to write checkpoints (docs/operations.md)
 };
 
 /// @brief Read the whole fluid config from the root block (the caller runs root.finish()).

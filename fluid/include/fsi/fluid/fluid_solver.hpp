@@ -64,6 +64,12 @@ class FluidSolver {
   /// @brief Replace the velocity (dim per local node; owned values are used, ghosts refreshed and
   /// Dirichlet data of the current time imposed). For initial conditions and tests.
   void set_velocity(std::span<const double> u);
+  /// @brief Resume from a checkpoint: u^n (dim per local node) and Phi^n (one per local node),
+  /// owned and ghost values as stored, with the clock of the step that produced them. Nothing is
+  /// recomputed (no Dirichlet data imposed, no halo exchange), so the next step repeats the
+  /// uninterrupted run's bit for bit. Throws Error when the sizes do not match this mesh.
+  void restore(std::span<const double> u, std::span<const double> phi, double time,
+               std::int64_t steps, double last_dt);
 
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }

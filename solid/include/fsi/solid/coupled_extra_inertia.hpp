@@ -46,6 +46,9 @@ class ExtraInertia {
   /// the force: a = (u~^{n+1} - u~^n) / dt, g <- (1 - w) g - w dm a. The first call measures a
   /// from the velocity given to the constructor's start state (rest).
   void update(std::span<const double> velocity, double dt);
+  /// @brief Resume from a checkpoint: the velocity of the last update (u~^n) and the force g^n.
+  /// Throws fsi::common::Error when a size differs.
+  void restore(std::span<const double> previous_velocity, std::span<const double> force);
 
   /// The current excess-inertia force g (N; N/m in 2D), to add to the elastic force sent to the
   /// fluid. Zero on held unknowns.

@@ -37,6 +37,9 @@ class FsiSolid {
   /// @brief Replace the displacement (restart, tests); prescribed unknowns are reset to their
   /// values.
   void set_displacement(std::span<const double> d);
+  /// @brief Resume from a checkpoint: the displacement d^n as stored (forces evaluated from it,
+  /// as after the step that produced it) and the clock of step n.
+  void restore(std::span<const double> d, double time, long steps);
 
   /// Nodal forces f = f_ext - f_int of the current state, 0 on held unknowns (N; N/m in 2D).
   std::span<const double> forces() const { return forces_; }

@@ -36,9 +36,18 @@ class NewmarkIntegrator {
   /// conditions) at time t0; the initial acceleration solves M a_0 = f_ext(d0) - f_int(d0).
   void initialize(std::span<const double> d0, std::span<const double> v0, double t0 = 0.0);
 
+  /// @brief Resume from a checkpoint: d_n, v_n, a_n as stored, at time t_n after `steps` steps.
+  /// Nothing is recomputed (unlike initialize(), which solves for a_0), so the next step repeats
+  /// the uninterrupted run's bit for bit. Throws fsi::common::Error when a size differs.
+  void restore(std::span<const double> d, std::span<const double> v, std::span<const double> a,
+               double time, long steps);
+
   /// @brief Advance by dt. On failure (Newton diverged, element inverted) the state is left at t_n
   /// and fsi::common::Error is thrown with the reason, the time and the step.
   const NewtonReport& step(double dt);
+
+  /// Time the Newton phases (newton.hpp) into `timers` from now on (nullptr: stop).
+  void set_timers(fsi::common::Timers* timers) { timers_ = timers; }
 
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -65,6 +74,7 @@ class NewmarkIntegrator {
   NewtonReport report_;
   double time_ = 0.0;
   long steps_ = 0;
+  fsi::common::Timers* timers_ = nullptr;
 };
 
 }  // namespace fsi::solid

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "fsi/common/config_block.hpp"
+#include "fsi/common/run_guard.hpp"
 #include "fsi/solid/boundary_conditions.hpp"
 #include "fsi/solid/linear_solver.hpp"
 #include "fsi/solid/material.hpp"
@@ -82,6 +83,7 @@ struct SolidConfig {
   std::vector<PointSettings> points;
   SolidOutputSettings output;
   std::vector<ReferenceValue> references;
+  fsi::common::CheckpointSettings checkpoint;  ///< dynamic and coupled runs (docs/operations.md)
 };
 
 /// @brief Read the solid config from the root block (the caller runs root.finish()).

@@ -1,0 +1,202 @@
+#!/usr/bin/env bash
+# Program-level checkpoint/restart tests (issue 7), registered in tests/restart/CMakeLists.txt.
+#   restart_tests.sh fluid RANKS      standalone fluid: run 2K steps with a checkpoint every K; resume
+#                                     a second run from step K; the two step-2K checkpoints agree
+#   restart_tests.sh solid RANKS      the same for the standalone dynamic solid (Newmark)
+#   restart_tests.sh stop  RANKS      SIGTERM to one fluid rank mid-run: exit 143 within 10 s, the
+#                                     message names the checkpoint, which resumes the run to its end
+#   restart_tests.sh fsi RANKS STEP   coupled fsi-tiny on RANKS fluid ranks through fsirun: 2 STEP
+#                                     steps uninterrupted, and resumed from the checkpoints of STEP;
+#                                     both programs' last checkpoints agree
+#   restart_tests.sh fsi_stop RANKS PROGRAM   SIGTERM to one rank of PROGRAM (fluid or solid) in a
+#                                     coupled run: both programs checkpoint the same step and exit
+#                                     143 within 10 s; the pair resumes
+#   restart_tests.sh fsi_kill RANKS   kill -9 of the solid mid-run: the job ends non-zero within
+#                                     10 s naming the killed rank; the last pair of checkpoints
+#                                     resumes the run to its end
+# Environment (set by ctest): FSI_SOURCE_DIR, FSI_BINARY_DIR, MPIEXEC and the Open MPI variables.
+#
+# Tolerance: restored states are the stored bits and the runs repeat the same arithmetic, so the
+# states agree exactly; h5diff -p 1e-12 (relative) is the issue's bound and leaves room for nothing
+# else. A wrong restore (a missing field, a step counter off by one, a re-imposed boundary value)
+# moves the state by far more.
+set -uo pipefail
+mode=$1 ranks=$2 extra=${3:-}
+src=${FSI_SOURCE_DIR:?} bin=${FSI_BINARY_DIR:?}/bin out=${FSI_BINARY_DIR:?}/tests/restart-$mode-np$ranks
+rm -rf "$out"
+mkdir -p "$out"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+run() {  # run LOG PROGRAM ARGS...: the program on $ranks ranks, output to LOG; returns its status
+  local log=$1; shift
+  "$MPIEXEC" -n "$ranks" --oversubscribe "$@" > "$log" 2>&1
+}
+same_arrays() {  # same_arrays A.h5 B.h5 ARRAY...: every array agrees to 1e-12 relative
+  local a=$1 b=$2; shift 2
+  [ -f "$a" ] || fail "no checkpoint $a"
+  [ -f "$b" ] || fail "no checkpoint $b"
+  for name in "$@"; do
+    h5diff -p 1e-12 "$a" "$b" "/arrays/$name" "/arrays/$name" > "$out/h5diff.log" 2>&1 ||
+      { cat "$out/h5diff.log"; fail "/arrays/$name differs between $a and $b"; }
+    echo "ok /arrays/$name agrees: $(basename "$a")"
+  done
+}
+fsirun() {  # fsirun LOG ARGS...: fsi-tiny (dt 2e-5) on $ranks fluid ranks; returns the job's status
+  local log=$1; shift
+  "$bin/fsirun" "$src/configs/fsi-tiny" --no-plot --np-fluid "$ranks" --set time.dt=2e-5 "$@" \
+    > "$log" 2>&1
+}
+background() {  # background NAME ARGS...: fsirun into $out/NAME, its status into $out/NAME.status
+  local name=$1; shift
+  ( fsirun "$out/$name.log" --output "$out/$name" "$@"; echo $? > "$out/$name.status" ) &
+}
+wait_status() {  # wait_status NAME SECONDS: true when the job ended within SECONDS
+  for _ in $(seq $(($2 * 10))); do [ -s "$out/$1.status" ] && return 0; sleep 0.1; done
+  return 1
+}
+pid_of() {  # pid_of PROGRAM NAME: the newest process of PROGRAM writing into $out/NAME
+  pgrep -n -f "$bin/$1 .*--output $out/$2( |\$)"
+}
+seconds() { awk -v n="$1" 'BEGIN { printf "%.17g", n * 2e-5 }'; }  # end time of N fsi-tiny steps
+attribute() {  # attribute FILE NAME: a root attribute's value
+  h5dump -a "/$2" "$1" | awk '/\(0\)/ { print $2; exit }'
+}
+
+fluid_args=("$src/configs/dfg-2d-1/fluid.yaml" --set mesh.size=0.02 --set time.dt=0.01)
+solid_args=("$src/configs/turek-hron-csm3/solid.yaml" --set mesh.size=0.02 --set output.every=0)
+
+case $mode in
+fluid | solid)
+  if [ "$mode" = fluid ]; then
+    prog=("$bin/fluid" "${fluid_args[@]}" --set time.end_time=0.4)
+    arrays=(velocity kinematic_pressure) k=20 n=40
+  else
+    prog=("$bin/solid" "${solid_args[@]}" --set time.end_time=0.4 --set time.dt=0.01)
+    arrays=(displacement velocity acceleration) k=20 n=40
+  fi
+  ck=(--set checkpoint.every_steps=$k)
+  run "$out/full.log" "${prog[@]}" "${ck[@]}" --output "$out/full" ||
+    { cat "$out/full.log"; fail "the uninterrupted run failed"; }
+  mid=$(printf '%s/full/checkpoints/%s_%08d.h5' "$out" "$mode" $k)
+  run "$out/resumed.log" "${prog[@]}" "${ck[@]}" --restart "$mid" --output "$out/resumed" ||
+    { cat "$out/resumed.log"; fail "the resumed run failed"; }
+  grep -q "restarted from .*_$(printf %08d $k).h5: step $k" "$out/resumed.log" ||
+    { cat "$out/resumed.log"; fail "the resumed run does not say where it resumed"; }
+  end=$(printf '%s_%08d.h5' "$mode" $n)
+  [ "$(attribute "$out/resumed/checkpoints/$end" step)" = "$n" ] || fail "resumed run's last step"
+  same_arrays "$out/full/checkpoints/$end" "$out/resumed/checkpoints/$end" "${arrays[@]}"
+  # The control: the state did change between the two checkpoints (a run that restored nothing
+  # and stepped nothing would pass the comparison above only if this failed).
+  ! h5diff -q "$mid" "$out/full/checkpoints/$end" "/arrays/${arrays[0]}" "/arrays/${arrays[0]}" ||
+    fail "the state did not change from step $k to $n"
+  echo "PASS"
+  ;;
+stop)
+  prog=("$bin/fluid" "${fluid_args[@]}" --set time.end_time=1e6)
+  # The exit status lands in a file: a finished but unreaped job still answers kill -0.
+  ( "$MPIEXEC" -n "$ranks" --oversubscribe "${prog[@]}" --output "$out/run" > "$out/run.log" 2>&1
+    echo $? > "$out/status" ) &
+  # Wait for the time loop (a progress line), then signal the newest fluid process only.
+  for _ in $(seq 600); do grep -q "fluid.*step" "$out/run.log" 2>/dev/null && break; sleep 0.1; done
+  sleep 1
+  pid=$(pgrep -n -f "$bin/fluid .*--output $out/run")
+  [ -n "$pid" ] || { cat "$out/run.log"; fail "no fluid process to signal"; }
+  start=$(date +%s.%N)
+  kill -TERM "$pid"
+  for _ in $(seq 100); do [ -s "$out/status" ] && break; sleep 0.1; done
+  [ -s "$out/status" ] || { kill -KILL "$pid"; fail "still running 10 s after SIGTERM"; }
+  code=$(cat "$out/status")
+  took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  cat "$out/run.log"
+  [ "$code" -eq 143 ] || fail "exit status $code after SIGTERM, expected 143"
+  grep -q "fluid: stopped by SIGTERM after step [0-9]* .*last checkpoint: .*fluid_[0-9]*.h5" \
+    "$out/run.log" || fail "no stop message naming the checkpoint"
+  ck=$(ls "$out/run/checkpoints/"fluid_*.h5 | tail -1)
+  step=$(attribute "$ck" step)
+  echo "stopped after step $step in $took s"
+  # Resume to 20 steps past the stop: the resumed run starts at the stop's step.
+  run "$out/resumed.log" "$bin/fluid" "${fluid_args[@]}" --set time.end_time=1e6 \
+    --set time.max_steps=$((step + 20)) \
+    --restart "$out/run" --output "$out/resumed" || { cat "$out/resumed.log"; fail "resume failed"; }
+  grep -q "restarted from $ck: step $step" "$out/resumed.log" || fail "did not resume from $ck"
+  grep -q "^steps: $((step + 20))$" "$out/resumed/summary.yaml" || fail "resumed run's step count"
+  echo "PASS: exit 143 after $took s, resumed from step $step"
+  ;;
+fsi)
+  k=$extra n=$((2 * extra))
+  ck=(--set checkpoint.every_steps=$k --set time.end_time=$(seconds $n))
+  fsirun "$out/full.log" "${ck[@]}" --output "$out/full" ||
+    { cat "$out/full.log"; fail "the uninterrupted run failed"; }
+  # A coupled restart names a directory (both programs pick their own file): the pair of STEP.
+  mkdir -p "$out/from"
+  cp "$(printf '%s/full/checkpoints/fluid_%08d.h5' "$out" $k)" \
+    "$(printf '%s/full/checkpoints/solid_%08d.h5' "$out" $k)" "$out/from/" || fail "no pair at $k"
+  fsirun "$out/resumed.log" "${ck[@]}" --restart "$out/from" --output "$out/resumed" ||
+    { cat "$out/resumed.log"; fail "the resumed run failed"; }
+  for p in fluid solid; do
+    grep -q "\[$p\] restarted from .*${p}_$(printf %08d $k).h5: step $k" "$out/resumed.log" ||
+      { cat "$out/resumed.log"; fail "$p does not say it resumed at step $k"; }
+  done
+  end=$(printf '%08d.h5' $n)
+  same_arrays "$out/full/checkpoints/fluid_$end" "$out/resumed/checkpoints/fluid_$end" \
+    velocity kinematic_pressure coupling_force
+  same_arrays "$out/full/checkpoints/solid_$end" "$out/resumed/checkpoints/solid_$end" \
+    displacement velocity extra_inertia_force
+  [ "$(tail -n 1 "$out/full/solid-qoi.csv")" = "$(tail -n 1 "$out/resumed/solid-qoi.csv")" ] ||
+    fail "the last tip rows differ"
+  ! h5diff -q "$out/from/solid_$(printf %08d $k).h5" "$out/full/checkpoints/solid_$end" \
+    /arrays/displacement /arrays/displacement || fail "the solid did not move from step $k to $n"
+  echo "PASS"
+  ;;
+fsi_stop)
+  background run --set time.end_time=10
+  for _ in $(seq 600); do grep -q "solid.*t = " "$out/run.log" 2>/dev/null && break; sleep 0.1; done
+  sleep 1
+  pid=$(pid_of "$extra" run)
+  [ -n "$pid" ] || { cat "$out/run.log"; fail "no $extra process to signal"; }
+  start=$(date +%s.%N)
+  kill -TERM "$pid"
+  wait_status run 10 || { kill -KILL "$pid"; fail "still running 10 s after SIGTERM"; }
+  took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  cat "$out/run.log"
+  [ "$(cat "$out/run.status")" = 143 ] || fail "exit status $(cat "$out/run.status"), expected 143"
+  grep -q "fluid: stopped by SIGTERM after step [0-9]* .*last checkpoint: " "$out/run.log" ||
+    fail "no stop message from the fluid"
+  grep -q "\[solid\] stopped by SIGTERM after step [0-9]* .*last checkpoint: " "$out/run.log" ||
+    fail "no stop message from the solid"
+  f=$(ls "$out/run/checkpoints/"fluid_*.h5) s=$(ls "$out/run/checkpoints/"solid_*.h5)
+  [ "$(attribute "$f" step)" = "$(attribute "$s" step)" ] || fail "checkpoints of different steps: $f $s"
+  step=$(attribute "$f" step)
+  echo "both stopped after step $step in $took s"
+  fsirun "$out/resumed.log" --set time.end_time=$(seconds $((step + 20))) \
+    --restart "$out/run" --output "$out/resumed" || { cat "$out/resumed.log"; fail "resume failed"; }
+  grep -q "^solid_steps: $((step + 20))$" "$out/resumed/solid-summary.yaml" ||
+    { cat "$out/resumed.log"; fail "the resumed run did not end at step $((step + 20))"; }
+  echo "PASS: exit 143 after $took s, both at step $step, resumed"
+  ;;
+fsi_kill)
+  background run --set time.end_time=10 --set checkpoint.every_steps=200
+  for _ in $(seq 600); do ls "$out/run/checkpoints/"solid_*.h5 > /dev/null 2>&1 && break; sleep 0.1; done
+  sleep 1
+  pid=$(pid_of solid run)
+  [ -n "$pid" ] || { cat "$out/run.log"; fail "no solid process to kill"; }
+  start=$(date +%s.%N)
+  kill -KILL "$pid"
+  wait_status run 10 || fail "the fluid still runs 10 s after the solid was killed"
+  took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  cat "$out/run.log"
+  [ "$(cat "$out/run.status")" != 0 ] || fail "exit status 0 after the solid was killed"
+  grep -q "exited on signal 9" "$out/run.log" || fail "no message naming the killed process"
+  ls "$out/run/checkpoints/"*.tmp 2> /dev/null && fail "a .tmp file was left"
+  # Resume 100 steps past the newest solid checkpoint, from the run directory itself.
+  step=$(attribute "$(ls "$out/run/checkpoints/"solid_*.h5 | tail -n 1)" step)
+  fsirun "$out/resumed.log" --set time.end_time=$(seconds $((step + 100))) \
+    --set checkpoint.every_steps=200 --restart "$out/run" --output "$out/resumed" ||
+    { cat "$out/resumed.log"; fail "resume failed"; }
+  grep -q "\[fluid\] restarted from .*fluid_$(printf %08d $step).h5" "$out/resumed.log" ||
+    { cat "$out/resumed.log"; fail "the fluid did not resume at the solid's step $step"; }
+  grep -q "^solid_steps: $((step + 100))$" "$out/resumed/solid-summary.yaml" ||
+    fail "the resumed run did not end at step $((step + 100))"
+  echo "PASS: the job ended (status $(cat "$out/run.status")) $took s after kill -9, resumed at $step"
+  ;;
+*) fail "unknown mode $mode" ;;
+esac
