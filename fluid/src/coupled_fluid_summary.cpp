@@ -48,8 +48,12 @@ JoinedSeries join_series(const std::filesystem::path& dir) {
     const QoiTable solid = read_qoi_table(solid_file);
     FSI_CHECK(solid.rows() >= 2, solid_file.string() << ": fewer than two rows");
     const std::vector<double>& ts = solid.column("time");
-    out.add("tip_x", resample(ts, solid.column("tip_x"), t));
-    out.add("tip_y", resample(ts, solid.column("tip_y"), t));
+    // The tip columns exist only when the solid names a point (solid.yaml `points:`); a scene
+    // without one still gets its forces.
+    if (solid.has("tip_x") && solid.has("tip_y")) {
+      out.add("tip_x", resample(ts, solid.column("tip_x"), t));
+      out.add("tip_y", resample(ts, solid.column("tip_y"), t));
+    }
     const auto flag_drag = resample(ts, solid.column("flag_drag"), t);
     const auto flag_lift = resample(ts, solid.column("flag_lift"), t);
     for (std::size_t i = 0; i < t.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "fsi/common/error.hpp"
@@ -44,6 +45,20 @@ std::string format_duration(double seconds) {
   return text;
 }
 
+namespace {
+
+// Under mpirun a rank's stdout is a pseudo-terminal that Open MPI forwards, even when mpirun's own
+// output goes to a file: isatty() says yes, and a log file would fill with '\r' redraws. So a
+// rank started by mpirun (OMPI_COMM_WORLD_SIZE set; PMI_SIZE for other launchers) prints plain
+// lines; a program started directly on a terminal gets the live bar.
+bool stdout_is_a_terminal() {
+  const bool under_mpirun =
+      std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
+  return !under_mpirun && isatty(fileno(stdout)) == 1;
+}
+
+}  // namespace
+
 Progress::Progress(MPI_Comm comm, Options options) : options_(std::move(options)) {
   FSI_ASSERT(options_.t_end > options_.t_start, "Progress needs t_end > t_start (got "
                                                     << options_.t_start << ", " << options_.t_end
@@ -55,7 +70,7 @@ Progress::Progress(MPI_Comm comm, Options options) : options_(std::move(options)
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   printing_ = rank == 0;
-  live_ = options_.live.value_or(isatty(fileno(stdout)) == 1);
+  live_ = options_.live.value_or(stdout_is_a_terminal());
   wall_start_s_ = now();
   last_print_s_ = wall_start_s_;
 }

@@ -6,7 +6,8 @@
 //   for (...) { step(); progress.update(n, t); }
 //   progress.finish(n, t);
 //
-// When stdout is a terminal, a live bar is redrawn in place ('\r') at most every `redraw_s`;
+// When stdout is a terminal (and the program was not started by mpirun, whose forwarded stdout is
+// always a pseudo-terminal), a live bar is redrawn in place ('\r') at most every `redraw_s`;
 // otherwise (logs, batch jobs) a plain line is printed every `interval_s` seconds of wall time.
 // Only rank 0 of `comm` prints. update() is cheap (one clock read) when nothing is due.
 #include <mpi.h>

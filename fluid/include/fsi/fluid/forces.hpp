@@ -2,13 +2,14 @@
 // Forces on named boundaries in the consistent reaction form.
 //
 // For every node a with a velocity Dirichlet condition the discrete momentum equation is not
-// solved; its residual is the nodal force the boundary exerts on the fluid. With the quantities of
+// solved; its residual is the nodal force the fluid exerts on the boundary. With the quantities of
 // the last step (B-bar = sum_i b_i B^i of eq. 21 and G Phi^{n+1} of eq. 23):
 //
 //   R_a = B-bar_a - (G Phi^{n+1})_a - M_a (u_a^{n+1} - u_a^n) / dt,
 //
 // and the force of the fluid on the body is F = rho * sum_{a on the body} R_a. This is the force
-// the discrete equations balance exactly (global momentum is conserved), and it converges faster
+// the discrete equations balance exactly (the discrete momentum budget closes once the reactions
+// are included), and it converges faster
 // than the surface integral of sigma n computed from P1 gradients (see docs/fluid.md).
 #include <array>
 #include <cstdint>
