@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The coupling benchmark table of docs/performance.md ("Coupling"): every combination of fluid
 # mesh size, solid node count and fluid rank count, each run once (medians over its steps).
-#   coupler/tools/run_coupling_bench.sh <build dir>   (run with nice, in the background: minutes)
+#   bench/coupling/run.sh [build dir, default build]   (run with nice, in the background: minutes)
 set -u
-bin=${1:?build dir}/bin/coupling-bench
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+bin=${1:-$root/build}/bin/coupling-bench
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_oob_tcp_if_include=lo \
   OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_btl=self,vader,tcp OMPI_MCA_rmaps_base_oversubscribe=1 \
   OMPI_MCA_hwloc_base_binding_policy=none
