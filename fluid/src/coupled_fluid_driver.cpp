@@ -12,6 +12,7 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/gmsh_mesher.hpp"
 #include "fsi/common/log.hpp"
+#include "fsi/common/mesh.hpp"
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
@@ -139,6 +140,8 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
                     run.path().string());
 
   const common::Mesh global = load_fluid_mesh(configs.fluid, run, comm);
+  // Every rank holds the whole mesh here, so every rank throws the same error (collective).
+  common::check_cell_orientation(global);
   const common::DistributedMesh mesh = common::distribute(global, comm);
   common::log::info("fluid mesh: ", mesh.num_global_nodes, " nodes, ", mesh.num_global_cells,
                     " cells on ", common::comm_size(comm), " rank(s)");

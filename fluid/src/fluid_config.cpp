@@ -106,12 +106,18 @@ void read_velocity_condition(Block& v, BoundaryConditionSpec& bc,
     bc.amplitude_kind = VelocityAmplitude::flow_rate;
     bc.amplitude = read_time_function(*q, base, "m^3/s");
   }
-  if (auto value = v.get<double>("value")
-                       .unit("m/s")
-                       .doc("velocity magnitude (peak of a parabolic profile)")
-                       .optional()) {
-    bc.amplitude = TimeFunction::constant(*value);
-    bc.amplitude.with_ramp(read_ramp(v.block("ramp").doc("start-up ramp").optional()));
+  const auto value = v.get<double>("value")
+                         .unit("m/s")
+                         .doc("velocity magnitude (peak of a parabolic profile)")
+                         .optional();
+  // The ramp belongs to `value` (a flow_rate has its own); read it also when documenting, so
+  // that the config reference lists it.
+  if (value || v.documenting()) {
+    const auto ramp = read_ramp(v.block("ramp").doc("start-up ramp of value").optional());
+    if (value) {
+      bc.amplitude = TimeFunction::constant(*value);
+      bc.amplitude.with_ramp(ramp);
+    }
   }
   if (auto d = v.get<std::vector<double>>("direction")
                    .doc("flow direction (normalised); default: the tag's inward normal")
@@ -299,7 +305,7 @@ QuantitySettings read_quantities(Block q, int dim_hint) {
             .one_of({"steady", "periodic"})
             .required();
     s.analysis = type == "steady" ? AnalysisKind::steady : AnalysisKind::periodic;
-    if (s.analysis == AnalysisKind::periodic) {
+    if (s.analysis == AnalysisKind::periodic || a->documenting()) {  // documented: listed
       s.analysis_signal = a->get<std::string>("signal")
                               .doc("qoi column whose upward mean crossings define the period")
                               .non_empty()
@@ -355,7 +361,9 @@ FluidConfig read_fluid_config(Block root, const std::filesystem::path& config_fi
       read_pressure(root.block("pressure_solver").doc("pressure Poisson solver").or_empty());
   Block o = root.block("output").doc("output files").or_empty();
   c.output.every = o.get<int>("every")
-                       .doc("XDMF output every N steps (0: final state only)")
+                       .doc(
+                           "XDMF output every N steps, and of the initial and the final state "
+                           "(0: those two only)")
                        .min(0)
                        .or_default(0);
   c.output.qoi_every =

@@ -11,6 +11,7 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/gmsh_mesher.hpp"
 #include "fsi/common/log.hpp"
+#include "fsi/common/mesh.hpp"
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/progress.hpp"
 #include "fsi/common/qoi_writer.hpp"
@@ -118,6 +119,8 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
       spec.parameters["h"] = *config.mesh.size;
     spec.output_dir = run.path();
     const common::Mesh global = common::load_mesh(spec, comm);
+    // Every rank holds the whole mesh here, so every rank throws the same error (collective).
+    common::check_cell_orientation(global);
     mesh = common::distribute(global, comm);
   }
   const std::int64_t cells = mesh.num_global_cells;
