@@ -63,7 +63,8 @@ CoupledFluidLoop::CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& 
                 {.label = "fluid",
                  .t_start = solver.time(),
                  .t_end = std::max(end_time, solver.time() + dt),
-                 .live = false}) {
+                 .live = false}),
+      watchdog_("fluid", &common::pending_stop_signal) {
   if (!settings.body_boundaries.empty()) {
     const auto forces = body_force_settings(settings, solver.dim());
     body_.emplace(solver.mesh(), solver.boundary_state(), forces, solver.config().fluid.density);
@@ -99,6 +100,7 @@ void CoupledFluidLoop::run() {
     if (out.every > 0 && n % out.every == 0)
       write_fields();
     progress_.update(n, solver_.time());
+    watchdog_.step_done();
   }
   {
     common::ScopedTimer t(timers_, "coupling finalize");

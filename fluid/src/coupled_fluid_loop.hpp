@@ -13,6 +13,7 @@
 #include "fsi/common/timer.hpp"
 #include "fsi/common/xdmf_writer.hpp"
 #include "fsi/coupler/fluid_coupling.hpp"
+#include "fsi/coupler/stop_watchdog.hpp"
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/fluid_solver.hpp"
 #include "fsi/fluid/forces.hpp"
@@ -60,6 +61,7 @@ class CoupledFluidLoop {
   common::XdmfWriter fields_;
   common::QoiWriter series_;
   common::Progress progress_;
+  coupler::StopWatchdog watchdog_;  ///< a stop that the solid never answers (it has gone)
 };
 
 }  // namespace fsi::fluid

@@ -46,7 +46,8 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
       progress_(comm, {.label = "solid",
                        .t_start = restart ? run.dt * static_cast<double>(restart->step) : 0.0,
                        .t_end = run.dt * run.steps,
-                       .live = false}) {
+                       .live = false}),
+      watchdog_("solid", &common::pending_stop_signal) {
   for (const PointSettings& p : points) {
     probes_.push_back(locate_point(model.mesh(), p.name, p.x, p.where));
   }
@@ -91,6 +92,7 @@ void CoupledSolidLoop::run() {
     if (run_.output_every > 0 && step_ % run_.output_every == 0)
       write_fields();
     progress_.update(step_, time());
+    watchdog_.step_done();
     decide();
   }
   const bool written = run_.output_every > 0 && step_ % run_.output_every == 0;

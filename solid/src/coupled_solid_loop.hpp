@@ -20,6 +20,7 @@
 #include "fsi/common/xdmf_writer.hpp"
 #include "fsi/coupler/solid_coupling.hpp"
 #include "fsi/coupler/step_control.hpp"
+#include "fsi/coupler/stop_watchdog.hpp"
 #include "fsi/solid/coupled_extra_inertia.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/fsi_solid.hpp"
@@ -110,6 +111,7 @@ class CoupledSolidLoop {
   std::unique_ptr<common::QoiWriter> series_;
   std::vector<double> von_mises_, jacobian_;
   common::Progress progress_;
+  coupler::StopWatchdog watchdog_;  ///< a stop that the fluid never answers (it has gone)
 };
 
 }  // namespace fsi::solid

@@ -13,12 +13,14 @@ foreach(np 1 2)
   list(APPEND _cases
        "fluid_restart.np${np}|fluid ${np}|mpi|${np}"
        "solid_restart.np${np}|solid ${np}|mpi|${np}"
-       "fluid_stop_sigterm.np${np}|stop ${np}|mpi|${np}"
+       "fluid_stop_sigterm.np${np}|stop ${np} fluid TERM|mpi|${np}"
        "fsi_restart.step20.np${np}|fsi ${np} 20|coupling,regression|2"
        "fsi_stop_sigterm_fluid.np${np}|fsi_stop ${np} fluid|coupling|2"
        "fsi_stop_sigterm_solid.np${np}|fsi_stop ${np} solid|coupling|2")
 endforeach()
-list(APPEND _cases "fsi_kill_solid.np1|fsi_kill 1|coupling|2")
+list(APPEND _cases "fluid_stop_sigint.np1|stop 1 fluid INT|mpi|1"
+     "solid_stop_sigterm.np1|stop 1 solid TERM|mpi|1" "solid_stop_sigint.np2|stop 2 solid INT|mpi|2"
+     "fsi_kill_solid.np1|fsi_kill 1|coupling|2")
 
 foreach(_case IN LISTS _cases)
   string(REPLACE "|" ";" _parts "${_case}")
@@ -33,3 +35,7 @@ foreach(_case IN LISTS _cases)
   set_tests_properties(${_name} PROPERTIES LABELS "${_labels}" PROCESSORS ${_procs} TIMEOUT 120)
 endforeach()
 # fsirun (build/bin) is configured by tests/fsi (scripts/CMakeLists.txt).
+
+# The stop agreement's guard against a vanished partner (serial, forks its children).
+fsi_add_gtest(NAME stop_watchdog_test SOURCES stop_watchdog_test.cpp LIBS fsi::coupler
+              LABELS unit)

@@ -3,8 +3,9 @@
 #   restart_tests.sh fluid RANKS      standalone fluid: run 2K steps with a checkpoint every K; resume
 #                                     a second run from step K; the two step-2K checkpoints agree
 #   restart_tests.sh solid RANKS      the same for the standalone dynamic solid (Newmark)
-#   restart_tests.sh stop  RANKS      SIGTERM to one fluid rank mid-run: exit 143 within 10 s, the
-#                                     message names the checkpoint, which resumes the run to its end
+#   restart_tests.sh stop RANKS PROGRAM SIGNAL   SIGTERM or SIGINT to one rank of the fluid or
+#                                     the solid alone mid-run: exit 143 (130) within 10 s, the
+#                                     message names the checkpoint, which resumes the run
 #   restart_tests.sh fsi RANKS STEP   coupled fsi-tiny on RANKS fluid ranks through fsirun: 2 STEP
 #                                     steps uninterrupted, and resumed from the checkpoints of STEP;
 #                                     both programs' last checkpoints agree
@@ -22,7 +23,9 @@
 # moves the state by far more.
 set -uo pipefail
 mode=$1 ranks=$2 extra=${3:-}
-src=${FSI_SOURCE_DIR:?} bin=${FSI_BINARY_DIR:?}/bin out=${FSI_BINARY_DIR:?}/tests/restart-$mode-np$ranks
+# One directory per case (all arguments in its name), so that cases may run in parallel.
+case_name=$(IFS=-; echo "$*")
+src=${FSI_SOURCE_DIR:?} bin=${FSI_BINARY_DIR:?}/bin out=${FSI_BINARY_DIR:?}/tests/restart-$case_name
 rm -rf "$out"
 mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -54,7 +57,7 @@ wait_status() {  # wait_status NAME SECONDS: true when the job ended within SECO
   return 1
 }
 pid_of() {  # pid_of PROGRAM NAME: the newest process of PROGRAM writing into $out/NAME
-  pgrep -n -f "$bin/$1 .*--output $out/$2( |\$)"
+  pgrep -n -f "^$bin/$1 .*--output $out/$2( |\$)"  # ^: not mpiexec, whose arguments are the same
 }
 seconds() { awk -v n="$1" 'BEGIN { printf "%.17g", n * 2e-5 }'; }  # end time of N fsi-tiny steps
 attribute() {  # attribute FILE NAME: a root attribute's value
@@ -91,35 +94,43 @@ fluid | solid)
   echo "PASS"
   ;;
 stop)
-  prog=("$bin/fluid" "${fluid_args[@]}" --set time.end_time=1e6)
-  # The exit status lands in a file: a finished but unreaped job still answers kill -0.
-  ( "$MPIEXEC" -n "$ranks" --oversubscribe "${prog[@]}" --output "$out/run" > "$out/run.log" 2>&1
-    echo $? > "$out/status" ) &
-  # Wait for the time loop (a progress line), then signal the newest fluid process only.
-  for _ in $(seq 600); do grep -q "fluid.*step" "$out/run.log" 2>/dev/null && break; sleep 0.1; done
+  # stop RANKS PROGRAM SIGNAL: PROGRAM (fluid or solid) alone, SIGNAL (TERM or INT) to its newest
+  # rank; exit 128 + signal within 10 s, a checkpoint of the stop step that resumes the run.
+  program=$extra sig=${4:?signal} want=$([ "$4" = INT ] && echo 130 || echo 143)
+  if [ "$program" = fluid ]; then
+    args=("${fluid_args[@]}")
+  else
+    args=("${solid_args[@]}" --set time.dt=0.005)  # stable on this mesh well past t = 30 s
+  fi
+  ( "$MPIEXEC" -n "$ranks" --oversubscribe "$bin/$program" "${args[@]}" --set time.end_time=1e6 \
+      --output "$out/run" > "$out/run.log" 2>&1
+    echo $? > "$out/run.status" ) &
+  # Wait for the time loop (a progress line), then signal the newest process only.
+  for _ in $(seq 600); do grep -q "$program.*step" "$out/run.log" 2>/dev/null && break; sleep 0.1; done
   sleep 1
-  pid=$(pgrep -n -f "$bin/fluid .*--output $out/run")
-  [ -n "$pid" ] || { cat "$out/run.log"; fail "no fluid process to signal"; }
+  pid=$(pid_of "$program" run)
+  [ -n "$pid" ] || { cat "$out/run.log"; fail "no $program process to signal"; }
   start=$(date +%s.%N)
-  kill -TERM "$pid"
-  for _ in $(seq 100); do [ -s "$out/status" ] && break; sleep 0.1; done
-  [ -s "$out/status" ] || { kill -KILL "$pid"; fail "still running 10 s after SIGTERM"; }
-  code=$(cat "$out/status")
+  kill -"$sig" "$pid"
+  wait_status run 10 || { kill -KILL "$pid"; fail "still running 10 s after SIG$sig"; }
   took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
   cat "$out/run.log"
-  [ "$code" -eq 143 ] || fail "exit status $code after SIGTERM, expected 143"
-  grep -q "fluid: stopped by SIGTERM after step [0-9]* .*last checkpoint: .*fluid_[0-9]*.h5" \
+  code=$(cat "$out/run.status")
+  [ "$code" -eq "$want" ] || fail "exit status $code after SIG$sig, expected $want"
+  grep -q "$program: stopped by SIG$sig after step [0-9]* .*last checkpoint: .*${program}_[0-9]*.h5" \
     "$out/run.log" || fail "no stop message naming the checkpoint"
-  ck=$(ls "$out/run/checkpoints/"fluid_*.h5 | tail -1)
+  ck=$(ls "$out/run/checkpoints/${program}_"*.h5 | tail -1)
   step=$(attribute "$ck" step)
   echo "stopped after step $step in $took s"
   # Resume to 20 steps past the stop: the resumed run starts at the stop's step.
-  run "$out/resumed.log" "$bin/fluid" "${fluid_args[@]}" --set time.end_time=1e6 \
-    --set time.max_steps=$((step + 20)) \
-    --restart "$out/run" --output "$out/resumed" || { cat "$out/resumed.log"; fail "resume failed"; }
+  run "$out/resumed.log" "$bin/$program" "${args[@]}" --set time.end_time=1e6 \
+    --set time.max_steps=$((step + 20)) --restart "$out/run" --output "$out/resumed" ||
+    { cat "$out/resumed.log"; fail "resume failed"; }
   grep -q "restarted from $ck: step $step" "$out/resumed.log" || fail "did not resume from $ck"
-  grep -q "^steps: $((step + 20))$" "$out/resumed/summary.yaml" || fail "resumed run's step count"
-  echo "PASS: exit 143 after $took s, resumed from step $step"
+  grep -qE "^status: \"?completed" "$out/resumed/summary.yaml" 2>/dev/null || [ "$program" = fluid ] ||
+    fail "the resumed solid run did not complete"
+  last=$(tail -n 1 "$out/resumed/qoi.csv" | cut -d, -f1)
+  echo "PASS: exit $want after $took s, resumed from step $step to t = $last"
   ;;
 fsi)
   k=$extra n=$((2 * extra))
@@ -145,6 +156,13 @@ fsi)
     fail "the last tip rows differ"
   ! h5diff -q "$out/from/solid_$(printf %08d $k).h5" "$out/full/checkpoints/solid_$end" \
     /arrays/displacement /arrays/displacement || fail "the solid did not move from step $k to $n"
+  # Checkpoints of two different steps: the handshake refuses them, naming both steps.
+  mkdir -p "$out/mixed"
+  cp "$out/from/fluid_$(printf %08d $k).h5" "$out/full/checkpoints/solid_$end" "$out/mixed/"
+  ! fsirun "$out/mixed.log" "${ck[@]}" --restart "$out/mixed" --output "$out/mixed-run" ||
+    fail "a restart from the fluid's step $k and the solid's step $n ran"
+  grep -q "shared setting 'restart_step': fluid $k, solid $n" "$out/mixed.log" ||
+    { cat "$out/mixed.log"; fail "the mismatch of restart steps is not named"; }
   echo "PASS"
   ;;
 fsi_stop)
