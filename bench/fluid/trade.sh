@@ -17,9 +17,17 @@ export OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_hwloc_base_binding_policy=no
 value() { awk -v k="$1:" '$1 == k { gsub(/"/, "", $2); print $2 }' "$2"; }
 
 # mesh size, scheme, pressure solver
-cases=("0.006 ssp_rk3 direct" "0.003 ssp_rk3 direct" "0.0015 ssp_rk3 direct"
-       "0.003 forward_euler direct" "0.003 heun direct" "0.003 rk4 direct"
-       "0.003 ssp_rk3 amg_cg" "0.0015 ssp_rk3 amg_cg")
+# (FSI_TRADE_CASES overrides the list, one case per line.)
+default_cases="0.006 ssp_rk3 direct
+0.003 ssp_rk3 direct
+0.0015 ssp_rk3 direct
+0.003 forward_euler direct
+0.003 heun direct
+0.003 rk4 direct
+0.006 ssp_rk3 amg_cg
+0.003 ssp_rk3 amg_cg
+0.0015 ssp_rk3 amg_cg"
+mapfile -t cases <<< "${FSI_TRADE_CASES:-$default_cases}"
 echo "| h [m] | scheme | pressure solver | nodes | dt [s] | steps | c_D error | Δp error | wall [s] | µs/step/node | command |"
 echo "|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---|"
 for c in "${cases[@]}"; do

@@ -10,7 +10,7 @@
 # the largest of the six errors, dt, steps, wall time) into docs/fsi3-speed-accuracy.csv, and a
 # PNG of the largest error against wall time into docs/fsi3-speed-accuracy.png (gnuplot).
 #
-#   nice bench/fsi/sweep.sh > sweep.log 2>&1 &        # about 40 minutes on 2 cores
+#   bench/fsi/sweep.sh > sweep.log 2>&1 &        # hours on 2 cores: the 5 mm runs dominate
 #
 # A run whose directory already holds a completed summary.yaml is not repeated (delete it to redo).
 # Environment: FSI_BUILD (default build), FSI_SWEEP (override the list of runs, see below).
@@ -23,14 +23,15 @@ png=${FSI_PNG:-${csv%.csv}.png}
 mkdir -p "$out"
 
 # name  fluid_h  solid_h  safety  scheme
+# Forward Euler and Heun are left out on purpose: their stability regions miss the imaginary axis,
+# so with the non-dissipative EMAC convection their estimated stable step at 6 m/s is 3.4e-7 s
+# (measured at 10 mm), 130x below the solid's critical step - an 11-hour run for nothing.
 default_runs="h5-s0.8-ssp_rk3 0.005 0.0025 0.8 ssp_rk3
 h7.5-s0.8-ssp_rk3 0.0075 0.00375 0.8 ssp_rk3
 h10-s0.8-ssp_rk3 0.01 0.005 0.8 ssp_rk3
-h5-solid5-s0.8-ssp_rk3 0.005 0.005 0.8 ssp_rk3
-h5-s0.8-heun 0.005 0.0025 0.8 heun
-h10-s0.8-forward_euler 0.01 0.005 0.8 forward_euler
 h10-s0.8-rk4 0.01 0.005 0.8 rk4
-h10-s0.4-ssp_rk3 0.01 0.005 0.4 ssp_rk3"
+h10-s0.4-ssp_rk3 0.01 0.005 0.4 ssp_rk3
+h5-solid5-s0.8-ssp_rk3 0.005 0.005 0.8 ssp_rk3"
 runs=${FSI_SWEEP:-$default_runs}
 
 value() { awk -v k="$1:" '$1 == k { gsub(/"/, "", $2); print $2 }' "$2"; }

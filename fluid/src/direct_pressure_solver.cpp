@@ -47,7 +47,8 @@ class DirectPressureSolver final : public PressureSolver {
       cholmod_start(&common_);
       started_ = true;
       // Factored once, solved thousands of times: the simplicial solve has less overhead per solve
-      // (measured 2x faster on the 2D DFG meshes, docs/performance.md); supernodal factors faster.
+      // on the 2D DFG meshes (not yet measured apart in docs/performance.md); supernodal factors
+      // faster, which matters in 3D, where the factorisation dominates the set-up.
       common_.supernodal = supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
       // CSR of a symmetric matrix is the CSC of the same matrix; stype = 1 uses its upper part.
       matrix_ = cholmod_allocate_sparse(n, n, total_nnz, 1, 1, 1, CHOLMOD_REAL, &common_);
