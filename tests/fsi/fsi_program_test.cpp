@@ -174,6 +174,7 @@ TEST(FsiStability, StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCel
   if (run.status == 0) {
     EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
   } else {
+    EXPECT_EQ(run.status, 1) << "a clean stop (user-level error), not a crash:\n" << run.output;
     EXPECT_NE(run.output.find("cell"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("inverted"), std::string::npos) << run.output;
   }

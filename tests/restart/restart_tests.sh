@@ -127,8 +127,15 @@ stop)
     --set time.max_steps=$((step + 20)) --restart "$out/run" --output "$out/resumed" ||
     { cat "$out/resumed.log"; fail "resume failed"; }
   grep -q "restarted from $ck: step $step" "$out/resumed.log" || fail "did not resume from $ck"
-  grep -qE "^status: \"?completed" "$out/resumed/summary.yaml" 2>/dev/null || [ "$program" = fluid ] ||
-    fail "the resumed solid run did not complete"
+  # The resumed run ends exactly 20 steps past the stop (the fluid counts steps from t = 0 in its
+  # summary; the solid's summary says whether its run completed).
+  if [ "$program" = fluid ]; then
+    grep -q "^steps: $((step + 20))$" "$out/resumed/summary.yaml" ||
+      fail "the resumed fluid run did not end at step $((step + 20))"
+  else
+    grep -qE "^status: \"?completed" "$out/resumed/summary.yaml" ||
+      fail "the resumed solid run did not complete"
+  fi
   last=$(tail -n 1 "$out/resumed/qoi.csv" | cut -d, -f1)
   echo "PASS: exit $want after $took s, resumed from step $step to t = $last"
   ;;

@@ -24,13 +24,13 @@ int sigint() noexcept {
   return 2;
 }
 
-/// Exit status of a child that holds a watchdog (grace 0.3 s) for `seconds`, calling step_done()
+/// Exit status of a child that holds a watchdog (grace `grace` s) for `seconds`, calling step_done()
 /// every 10 ms when `stepping`; 0 when it survived.
-int status_of_child(int (*pending)() noexcept, double seconds, bool stepping) {
+int status_of_child(int (*pending)() noexcept, double seconds, bool stepping, double grace = 0.3) {
   const pid_t child = fork();
   if (child == 0) {
     {
-      fsi::coupler::StopWatchdog watchdog("test", pending, 0.3);
+      fsi::coupler::StopWatchdog watchdog("test", pending, grace);
       const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
       while (std::chrono::steady_clock::now() < end) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -58,13 +58,15 @@ TEST(StopWatchdog, NoSignalNoExit) {
 }
 
 TEST(StopWatchdog, AProgramThatEndsWithinTheGraceIsLeftAlone) {
-  // The signal is pending from the start, the program ends after 0.15 s < 0.3 s of grace.
-  EXPECT_EQ(status_of_child(&sigterm, 0.15, /*stepping=*/true), 0);
+  // The signal is pending from the start, the program ends after 0.15 s < 2 s of grace (a wide
+  // margin: on a loaded 2-core CI machine a child can be descheduled for most of a second).
+  EXPECT_EQ(status_of_child(&sigterm, 0.15, /*stepping=*/true, /*grace=*/2.0), 0);
 }
 
 TEST(StopWatchdog, TheGraceGrowsWithTheLongestStep) {
-  // One step of 0.5 s: the grace becomes 4 x 0.5 s = 2 s, so a program that stays 1.2 s more is
-  // no dead partner (the 0.3 s minimum alone would have ended it).
+  // One step of 0.5 s: the grace becomes 4 x 0.5 s = 2 s, so a program that stays 0.6 s more is
+  // no dead partner (the 0.3 s minimum alone would have ended it; 1.4 s of margin for a loaded
+  // machine).
   const pid_t child = fork();
   if (child == 0) {
     {
@@ -74,7 +76,7 @@ TEST(StopWatchdog, TheGraceGrowsWithTheLongestStep) {
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
       watchdog.step_done();
       signalled = true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+      std::this_thread::sleep_for(std::chrono::milliseconds(600));
     }
     _exit(0);
   }
