@@ -23,4 +23,4 @@ output:
 coupling:
   transport: {kind: mpmd}
   fluid_density: 1000
-  safety: 0.8      # dt = 0.8 h_min / c_s; measured stable limit 1.4-2.1 h_min / c_s (docs/validation.md)
+  safety: 0.8      # dt = 0.8 h_min / c_s, the critical step with a margin (a step well above it is caught: tests/fsi)
