@@ -20,6 +20,8 @@ class MshCursor {
     size_t_bytes_ = size_t_bytes;
   }
   bool binary() const { return binary_; }
+  /// Bytes not read yet: an upper bound for any count the file declares (reserve no more).
+  std::size_t remaining() const { return data_.size() - pos_; }
 
   /// True when only whitespace is left.
   bool at_end();

@@ -1,6 +1,7 @@
 // Section-by-section parsing of .msh 4.1 files (Gmsh reference manual, "MSH file format version
 // 4.1"). Each reader checks the counts it is given, so a truncated or inconsistent file stops at
 // the first field that does not fit, with its position.
+#include <algorithm>
 #include <sstream>
 
 #include "msh_contents.hpp"
@@ -121,8 +122,11 @@ void parse_nodes(MshCursor& in, MshContents& out) {
   const std::uint64_t num_nodes = in.read_size("number of nodes");
   in.read_size("minimum node tag");
   in.read_size("maximum node tag");
-  out.node_tags.reserve(num_nodes);
-  out.node_xyz.reserve(3 * num_nodes);
+  // The declared count is only a hint until the nodes are read: a corrupt or hostile file may
+  // declare 2^60 of them (found by fuzzing), so reserve no more than the bytes left could hold.
+  const std::uint64_t plausible = std::min<std::uint64_t>(num_nodes, in.remaining() / 4);
+  out.node_tags.reserve(plausible);
+  out.node_xyz.reserve(3 * plausible);
   for (std::uint64_t b = 0; b < num_blocks; ++b) {
     in.read_int("node block entity dimension");
     in.read_int("node block entity tag");
@@ -163,7 +167,7 @@ void parse_elements(MshCursor& in, MshContents& out) {
     }
     block.nodes_per_element = info.num_nodes;
     const std::uint64_t n = in.read_size("number of elements in the block");
-    block.nodes.reserve(n * info.num_nodes);
+    block.nodes.reserve(std::min<std::uint64_t>(n * info.num_nodes, in.remaining()));
     for (std::uint64_t e = 0; e < n; ++e) {
       in.read_size("element tag");
       for (int j = 0; j < info.num_nodes; ++j)
