@@ -140,11 +140,29 @@ hangs-socket)
 partner-never-joins-mpmd)
   # The other program of the MPMD job never joins the coupling: the fluid stops at its connect
   # timeout instead of waiting forever.
+  # Asserted: the fluid names the problem and calls MPI_Abort within 15 s. Not asserted: how fast
+  # mpirun then tears the job down. In 1 of 3 full-suite runs on a loaded 2-core machine
+  # (2026-12-17) Open MPI 4.1 had not ended the job 120 s after the abort (the solid had already
+  # finalized normally); alone the case ends in 3 s. So the job gets 60 s after the message and is
+  # then killed, with a warning, instead of failing on Open MPI's teardown.
   begin=$(now)
   "$MPIEXEC" --oversubscribe -np 2 "$FLUID" --transport mpmd --connect-timeout 2 \
-    : -np 1 "$SOLID" --transport mpmd --no-coupling 1 > run.log 2>&1 && fail "exit code 0"
-  elapsed_ok "$begin" "$(now)" 15 || fail "took too long"
-  expect_in "transport mpmd: not every rank of this MPI job joined the coupling within 2 s" run.log
+    : -np 1 "$SOLID" --transport mpmd --no-coupling 1 > run.log 2>&1 &
+  job=$!
+  message="transport mpmd: not every rank of this MPI job joined the coupling within 2 s"
+  until grep -qF -- "$message" run.log && grep -qF "MPI_ABORT was invoked" run.log; do
+    elapsed_ok "$begin" "$(now)" 15 || { kill -KILL "$job"; show run.log; fail "no error within 15 s"; }
+    kill -0 "$job" 2> /dev/null || break
+    sleep 0.2
+  done
+  expect_in "$message" run.log
+  for _ in $(seq 300); do kill -0 "$job" 2> /dev/null || break; sleep 0.2; done
+  if kill -0 "$job" 2> /dev/null; then
+    echo "WARNING ($case_name): mpirun had not ended the aborted job 60 s later; killed"
+    kill -KILL "$job"
+  else
+    wait "$job" && fail "exit code 0"
+  fi
   ;;
 no-partner-mpmd)
   "$MPIEXEC" --oversubscribe -np 2 "$FLUID" --transport mpmd > run.log 2>&1 && fail "exit code 0 without a partner"
