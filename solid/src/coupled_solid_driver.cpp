@@ -23,6 +23,7 @@
 #include "fsi/solid/coupled_critical_step.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/coupled_time_step.hpp"
+#include "fsi/solid/coupling_points.hpp"
 #include "fsi/solid/solid_config.hpp"
 
 namespace fsi::solid {
@@ -82,7 +83,8 @@ std::int64_t number_of_steps(const SolidTimeSettings& time, double dt) {
 
 void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const SolidModel& model,
                          const CriticalStep& critical, const CoupledSolidLoop& loop,
-                         const common::Timers& timers, double relaxation) {
+                         const common::Timers& timers, double relaxation,
+                         std::int64_t coupling_points) {
   double step = 0.0, coupling = 0.0, output = 0.0;
   for (const auto& row : timers.rows(comm)) {
     if (row.path == "solid step")
@@ -108,6 +110,7 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
   s.set("solid_j_min", loop.volume_record().j_min);
   s.set("solid_j_max", loop.volume_record().j_max);
   s.set("solid_nodes", static_cast<std::int64_t>(model.num_nodes()));
+  s.set("solid_coupling_points", coupling_points);
   s.set("solid_cells", static_cast<std::int64_t>(model.num_cells()));
   s.set("solid_ranks", common::comm_size(comm));
   s.write(comm, run.path() / "solid-summary.yaml");
@@ -159,10 +162,21 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   if (cli.restart_dir)
     restart = read_coupled_solid_restart(comm, *cli.restart_dir, config_hash, model);
 
+  // The coupler's "nodes" are the solid's coupling points (coupling_points.hpp): its nodes, or
+  // the quadrature points of its cells. The fluid does not know which.
+  std::optional<CouplingPoints> points;
   std::vector<std::int64_t> ids;
   if (common::comm_rank(comm) == 0) {
-    ids.resize(static_cast<std::size_t>(model.num_nodes()));
+    points.emplace(model, parse_coupling_point_kind(c.coupled.points, "coupling.points"),
+                   c.coupled.quadrature_degree);
+    ids.resize(static_cast<std::size_t>(points->num_points()));
     std::iota(ids.begin(), ids.end(), std::int64_t{0});
+    if (points->kind() == CouplingPointKind::quadrature) {
+      common::log::info("coupling at ", points->num_points(), " quadrature points (",
+                        points->points_per_cell(), " per cell, degree ",
+                        c.coupled.quadrature_degree,
+                        "): velocity L2-projected onto the nodes, forces spread by the transpose");
+    }
   }
   coupler::SolidCouplingSettings cs;
   cs.shared = shared_settings(agreed.dt, c);
@@ -195,9 +209,10 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
                                                       << rs.steps
                                                       << " steps): raise time.end_time to run on");
   CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers, guard,
-                        restart ? &*restart : nullptr);
+                        points ? &*points : nullptr, restart ? &*restart : nullptr);
   loop.run();
-  write_solid_summary(comm, run, model, critical, loop, timers, relaxation);
+  write_solid_summary(comm, run, model, critical, loop, timers, relaxation,
+                      static_cast<std::int64_t>(ids.size()));
   {
     common::ScopedTimer t(timers, "coupling finalize");
     coupling.finalize(loop.last_control());  // the fluid writes the final checkpoint on request

@@ -36,7 +36,8 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
                                    const std::vector<PointSettings>& points,
                                    const CoupledSolidRunSettings& run,
                                    const common::RunDirectory& dir, common::Timers& timers,
-                                   common::RunGuard& guard, const CoupledSolidRestart* restart)
+                                   common::RunGuard& guard, CouplingPoints* coupling_points,
+                                   const CoupledSolidRestart* restart)
     : comm_(comm),
       root_(common::comm_rank(comm) == 0),
       model_(model),
@@ -44,6 +45,7 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
       run_(run),
       timers_(timers),
       guard_(guard),
+      points_(coupling_points),
       flag_force_(static_cast<std::size_t>(model.dim()), 0.0),
       // Plain progress lines, never a live bar: the two programs share one terminal, and mpirun
       // gives each a pty, so a bar from each would overwrite the other's.
@@ -59,6 +61,7 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
     step_ = restart->step;
   if (!root_)
     return;
+  FSI_ASSERT(points_ != nullptr, "the solid's rank 0 needs its coupling points");
   solid_.emplace(model);
   if (run.extra_inertia) {
     extra_.emplace(model.lumped_mass(), model.prescribed(), model.density(), run.fluid_density);
@@ -66,6 +69,10 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
   const std::size_t n = static_cast<std::size_t>(model.num_dofs());
   sent_.assign(n, 0.0);
   velocity_.assign(n, 0.0);
+  const std::size_t point_values = static_cast<std::size_t>(points_->num_points()) * model.dim();
+  point_positions_.assign(point_values, 0.0);
+  point_forces_.assign(point_values, 0.0);
+  incoming_.assign(point_values, 0.0);
   previous_velocity_.assign(n, 0.0);
   von_mises_.assign(static_cast<std::size_t>(model.num_nodes()), 0.0);
   jacobian_.assign(static_cast<std::size_t>(model.num_nodes()), 0.0);
@@ -156,29 +163,34 @@ void CoupledSolidLoop::write_checkpoint() {
 
 void CoupledSolidLoop::step() {
   {
-    // Algorithm 1, line 13 of the previous step: x^n and f^n = f_el(d^n) + g^n to the fluid.
+    // Algorithm 1, line 13 of the previous step: x^n and f^n = f_el(d^n) + g^n to the fluid, at
+    // the coupling points (the nodes themselves, or the cells' quadrature points).
     common::ScopedTimer t(timers_, "coupling send");
     if (root_) {
       const auto f = solid_->forces();
       for (std::size_t i = 0; i < sent_.size(); ++i) {
         sent_[i] = f[i] + (extra_ ? extra_->force()[i] : 0.0);
       }
-      coupling_.send(solid_->positions(), sent_, agreed_);
+      points_->positions(solid_->positions(), point_positions_);
+      points_->point_forces(sent_, point_forces_);
+      coupling_.send(point_positions_, point_forces_, agreed_);
     } else {
       coupling_.send({}, {}, agreed_);
     }
   }
   {
-    // Algorithm 1, line 10: u~^{n+1} = J u^{n+1} at the solid nodes.
+    // Algorithm 1, line 10: u~^{n+1} = J u^{n+1} at the coupling points.
     common::ScopedTimer t(timers_, "coupling receive");
-    incoming_.resize(velocity_.size());
     coupling_.receive_velocities(incoming_);
   }
   // The fluid has written its checkpoint of step n before these velocities: now this one, of
   // the state still at step n (u~^n in velocity_).
   if (agreed_.checkpoint)
     write_checkpoint();
-  velocity_.swap(incoming_);
+  if (root_) {
+    common::ScopedTimer t(timers_, "coupling receive");
+    points_->nodal_velocity(incoming_, velocity_);  // the nodes' u~^{n+1}
+  }
   check_velocity();
   advance();
   ++step_;

@@ -23,6 +23,7 @@
 #include "fsi/coupler/stop_watchdog.hpp"
 #include "fsi/solid/coupled_extra_inertia.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
+#include "fsi/solid/coupling_points.hpp"
 #include "fsi/solid/fsi_solid.hpp"
 #include "fsi/solid/point_probe.hpp"
 #include "fsi/solid/solid_config.hpp"
@@ -58,11 +59,13 @@ class CoupledSolidLoop {
   /// solid-qoi.csv). `points` are located in the model's mesh; the first is the tip.
   /// @note Collective over comm (the solid program's communicator).
   /// With `restart`, the state resumes there (and the series continues after its step).
-  /// `guard` decides the checkpoints and stops, agreed with the fluid's through the coupling.
+  /// `coupling_points` (rank 0; null elsewhere): where the solid meets the fluid, the coupling's
+  /// "nodes". `guard` decides the checkpoints and stops, agreed with the fluid's through the
+  /// coupling.
   CoupledSolidLoop(MPI_Comm comm, const SolidModel& model, coupler::SolidCoupling& coupling,
                    const std::vector<PointSettings>& points, const CoupledSolidRunSettings& run,
                    const common::RunDirectory& dir, common::Timers& timers, common::RunGuard& guard,
-                   const CoupledSolidRestart* restart = nullptr);
+                   CouplingPoints* coupling_points, const CoupledSolidRestart* restart = nullptr);
   ~CoupledSolidLoop();
 
   /// @brief Take every step, then close the series (the fluid joins it once the coupling ends).
@@ -105,7 +108,9 @@ class CoupledSolidLoop {
   common::Timers& timers_;
   common::RunGuard& guard_;
   coupler::StepControl agreed_{};  ///< of the last step: sent with the next STEP or the BYE
-  std::vector<double> incoming_;   ///< the next step's velocities, before the checkpoint
+  CouplingPoints* points_;         ///< rank 0: the coupling points and their maps to the nodes
+  std::vector<double> incoming_;   ///< the next step's velocities at the points
+  std::vector<double> point_positions_, point_forces_;  ///< what is sent, at the points
   std::optional<FsiSolid> solid_;
   std::optional<ExtraInertia> extra_;
   std::vector<PointProbe> probes_;

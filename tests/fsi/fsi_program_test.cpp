@@ -82,13 +82,22 @@ bool all_finite(const fs::path& csv) {
 // by 1e-15 relative after 500 steps. 1e-9 leaves room for other compilers and BLAS builds, while
 // any change of the scheme (another force, time level or interpolation weight) moves the tip by far
 // more (halving dt changes it by 3e-3 relative at step 500).
-void expect_reference_tip(int fluid_ranks) {
-  const ProgramRun run = fsirun("regression_np" + std::to_string(fluid_ranks),
-                                {"--np-fluid", std::to_string(fluid_ranks), "--set", "time.dt=2e-5",
-                                 "--set", "time.end_time=0.01"});
+//
+// The same with the solid coupled at its quadrature points (solid/coupling_points.hpp), against
+// its own reference fsi_tiny_tip_quadrature.csv, produced the same way with
+// --set solid.coupling.points=quadrature; the tolerance is the same for the same reasons.
+void expect_reference_tip(int fluid_ranks, const std::string& points = "nodes") {
+  std::vector<std::string> args{"--np-fluid", std::to_string(fluid_ranks), "--set", "time.dt=2e-5",
+                                "--set",      "time.end_time=0.01"};
+  std::string reference = "fsi_tiny_tip.csv";
+  if (points != "nodes") {
+    args.insert(args.end(), {"--set", "solid.coupling.points=" + points});
+    reference = "fsi_tiny_tip_" + points + ".csv";
+  }
+  const ProgramRun run = fsirun("regression_" + points + "_np" + std::to_string(fluid_ranks), args);
   ASSERT_EQ(run.status, 0) << run.output;
   const auto ref = fsi::fluid::read_qoi_table(env_path("FSI_SOURCE_DIR") / "tests" / "fsi" /
-                                              "reference" / "fsi_tiny_tip.csv");
+                                              "reference" / reference);
   const auto got = fsi::fluid::read_qoi_table(run.dir / "solid-qoi.csv");
   const auto& t = got.column("time");
   for (std::size_t r = 0; r < ref.rows(); ++r) {
@@ -123,6 +132,12 @@ TEST(FsiRegression, TipAfter500StepsOnOneFluidRank) {
 }
 TEST(FsiRegression, TipAfter500StepsOnTwoFluidRanks) {
   expect_reference_tip(2);
+}
+TEST(FsiRegression, QuadraturePointCouplingTipAfter500StepsOnOneFluidRank) {
+  expect_reference_tip(1, "quadrature");
+}
+TEST(FsiRegression, QuadraturePointCouplingTipAfter500StepsOnTwoFluidRanks) {
+  expect_reference_tip(2, "quadrature");
 }
 
 // --- Stability at the extremes

@@ -10,6 +10,8 @@ fsi_add_gtest(NAME solid_homogeneous SOURCES test_homogeneous.cpp LIBS fsi_solid
 fsi_add_gtest(NAME solid_dynamics SOURCES test_dynamics.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_newton SOURCES test_newton.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_fsi_mode SOURCES test_fsi_mode.cpp LIBS fsi_solid_test_support LABELS unit)
+fsi_add_gtest(NAME solid_coupling_points SOURCES test_coupling_points.cpp LIBS fsi_solid_test_support
+              LABELS unit)
 fsi_add_gtest(NAME solid_periodic_statistics SOURCES test_periodic_statistics.cpp LIBS fsi::solid
               LABELS unit)
 fsi_add_gtest(NAME solid_bad_input SOURCES test_bad_input.cpp LIBS fsi_solid_test_support LABELS unit)
