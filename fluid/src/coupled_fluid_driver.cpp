@@ -69,7 +69,12 @@ TimeStepProposal propose_time_step(const FluidSolver& solver, const FluidConfig&
   reason << config.time.tableau.name << " at flow speed " << speed << " m/s: combined "
          << limit.combined << " s (pure convective " << limit.convective << " s, pure viscous "
          << limit.viscous << " s)";
-  return {limit.combined, config.time.safety, config.time.dt, reason.str()};
+  TimeStepProposal proposal{limit.combined, config.time.safety, config.time.dt, reason.str()};
+  // The length the fluid-cell limit of a solid coupled at quadrature points needs (the coupler
+  // combines it with that solid's wave speed; time_step_agreement.hpp). This rank's cells: the
+  // agreement's MIN reduction takes the smallest over the ranks.
+  proposal.fluid_cell_size = common::smallest_altitude(solver.mesh().local);
+  return proposal;
 }
 
 /// What both programs must agree on, compared in the handshake (coupler/settings.hpp).

@@ -1,7 +1,6 @@
 // The solid's critical step h_min / c in the explicit coupling (see the header for why).
 #include "fsi/solid/coupled_critical_step.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,36 +8,6 @@
 #include "fsi/common/error.hpp"
 
 namespace fsi::solid {
-namespace {
-
-/// Smallest altitude of the vertex simplex of cell c: 2 area / longest edge (triangle),
-/// 3 volume / largest face (tetrahedron).
-double smallest_altitude(const common::Mesh& mesh, std::int32_t c) {
-  const std::int32_t* nodes = mesh.cell(c);
-  if (mesh.dim == 2) {
-    const Eigen::Vector2d a(mesh.node(nodes[0])), b(mesh.node(nodes[1])), d(mesh.node(nodes[2]));
-    const Eigen::Vector2d e1 = b - a, e2 = d - a;
-    const double area = 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
-    const double longest = std::max({e1.norm(), e2.norm(), (d - b).norm()});
-    return 2.0 * area / longest;
-  }
-  Eigen::Vector3d v[4];
-  for (int k = 0; k < 4; ++k) v[k] = Eigen::Vector3d(mesh.node(nodes[k]));
-  const double volume = std::abs((v[1] - v[0]).dot((v[2] - v[0]).cross(v[3] - v[0]))) / 6.0;
-  double largest_face = 0.0;
-  for (int skip = 0; skip < 4; ++skip) {
-    int f[3], n = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (k != skip)
-        f[n++] = k;
-    }
-    largest_face =
-        std::max(largest_face, 0.5 * (v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]]).norm());
-  }
-  return 3.0 * volume / largest_face;
-}
-
-}  // namespace
 
 CriticalStep critical_step(const SolidModel& model, double effective_density) {
   FSI_CHECK(effective_density > 0.0,
@@ -50,7 +19,7 @@ CriticalStep critical_step(const SolidModel& model, double effective_density) {
   out.wave_speed = std::sqrt(lame.mu / effective_density);
   out.min_size = std::numeric_limits<double>::infinity();
   for (std::int32_t c = 0; c < mesh.num_cells(); ++c) {
-    const double h = smallest_altitude(mesh, c);
+    const double h = common::smallest_altitude(mesh, c);
     if (h < out.min_size) {
       out.min_size = h;
       out.cell = c;

@@ -149,7 +149,12 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
                     common::cell_type_name(mesh.cell_type), " cells, rho_s = ", model.density(),
                     " kg/m^3, rho_f = ", c.coupled.fluid_density, " kg/m^3; ", reason.str());
 
-  const TimeStepProposal proposal{critical.dt, c.coupled.safety, c.solid.time.dt, reason.str()};
+  TimeStepProposal proposal{critical.dt, c.coupled.safety, c.solid.time.dt, reason.str()};
+  // Coupled at quadrature points, the solid's pushes act on the fluid's nodal masses: the step is
+  // also bound by the fluid's cells (time_step_agreement.hpp).
+  if (parse_coupling_point_kind(c.coupled.points, "coupling.points") ==
+      CouplingPointKind::quadrature)
+    proposal.cell_bound_wave_speed = critical.wave_speed;
   const AgreedTimeStep agreed =
       agree_time_step(proposal, c.coupled.transport.kind, c.coupled.check_time_step);
   common::log::info("time step: ", agreed.explanation);

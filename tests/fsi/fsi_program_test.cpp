@@ -197,6 +197,60 @@ TEST(FsiStability, DenserFlagTenTimesTheFluidDensity) {
   expect_stable_run("density_ratio_10", {"solid.material.density=10000"});
 }
 
+// The same extremes with the solid coupled at its quadrature points (solid/coupling_points.hpp),
+// as coarse as the fluid (20 mm): the step is then bound by the fluid's cells
+// (coupler/time_step_agreement.hpp), 0.65 h_f / c = 1.56e-4 s on fsi-tiny. Measured on this mesh
+// (2026-12-17, check off): stable to t = 0.05 s at 1.6e-4 and 2.0e-4 s, an element inverted at
+// step 23 for 2.5e-4 s and at step 11 for 3.2e-4 s.
+const std::vector<std::string> kQuadrature{"solid.coupling.points=quadrature",
+                                           "solid.mesh.size=0.02"};
+
+std::vector<std::string> with_sets(const std::vector<std::string>& sets) {
+  std::vector<std::string> args;
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
+TEST(FsiStability, QuadratureCouplingStepAboveTheFluidCellLimitIsRefused) {
+  // 1.6e-4 s lies between the fluid-cell limit (1.56e-4 s) and the solid's own stable step
+  // (h_min / c = 7.5 mm / 44.7 m/s = 1.68e-4 s): only the fluid-cell limit refuses it.
+  auto sets = kQuadrature;
+  sets.push_back("time.dt=1.6e-4");
+  const ProgramRun run = fsirun("quadrature_dt_above_limit", with_sets(sets));
+  EXPECT_NE(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("time.dt = 0.00016 s is above the stable step 0.000156218 s of the "
+                            "fluid-cell limit of the quadrature-point coupling"),
+            std::string::npos)
+      << run.output;
+}
+
+TEST(FsiStability, QuadratureCouplingUncheckedStepAboveTheLimitStopsWithADiagnosisNotNaN) {
+  auto sets = kQuadrature;
+  sets.insert(sets.end(), {"time.dt=3.2e-4", "coupling.check_time_step=false"});
+  const ProgramRun run = fsirun("quadrature_dt_above_limit_unchecked", with_sets(sets));
+  EXPECT_EQ(run.status, 1) << "a clean stop, not a crash or a finished run:\n" << run.output;
+  EXPECT_NE(run.output.find("the explicit coupling is unstable at dt = 0.00032 s"),
+            std::string::npos)
+      << run.output;
+  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
+  EXPECT_TRUE(all_finite(run.dir / "fluid-qoi.csv"));
+}
+
+TEST(FsiStability, QuadratureCouplingStiffAndDenseFlagsRunWithTheAutomaticStep) {
+  auto stiff = kQuadrature;
+  stiff.insert(stiff.end(), {"solid.material.mu=2.0e7", "solid.material.lambda=8.0e7"});
+  expect_stable_run("quadrature_stiff_flag", stiff);
+  auto soft = kQuadrature;
+  soft.insert(soft.end(), {"solid.material.mu=2.0e5", "solid.material.lambda=8.0e5"});
+  expect_stable_run("quadrature_soft_flag", soft);
+  auto dense = kQuadrature;
+  dense.push_back("solid.material.density=10000");
+  expect_stable_run("quadrature_density_ratio_10", dense);
+}
+
 TEST(FsiStability, StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCell) {
   // A flag 1000x softer than FSI3's in the same flow, for 1 s: it folds over (measured
   // 2026-12-17: the tip moved 0.31 m, 90 % of the flag's length, by t = 0.19 s, and at t = 0.2 s a

@@ -1,9 +1,10 @@
-// The time-step agreement between the two programs (fluid/ and solid/coupled_time_step.hpp): rank
-// 0 plays the fluid, rank 1 the solid, each through its own program's implementation, as in an
-// MPMD job where both share MPI_COMM_WORLD.
+// The time-step agreement between the two programs (coupler/time_step_agreement.hpp, used by
+// fluid/ and solid/coupled_time_step.hpp): rank 0 plays the fluid, rank 1 the solid, as in an MPMD
+// job where both share MPI_COMM_WORLD.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -21,20 +22,26 @@ struct Outcome {
   std::string error;
 };
 
-/// Each rank proposes (stable, safety, fixed) of its program: rank 0 `fluid`, rank 1 `solid`.
+/// Each rank proposes (stable, safety, fixed) of its program: rank 0 `fluid`, rank 1 `solid`;
+/// the fluid also its smallest cell altitude, the solid its wave speed when it is coupled at
+/// quadrature points (0: at its nodes).
 Outcome agree(double fluid_stable, std::optional<double> fluid_fixed, double solid_stable,
-              std::optional<double> solid_fixed, bool check = true) {
+              std::optional<double> solid_fixed, bool check = true,
+              double fluid_cell = std::numeric_limits<double>::infinity(),
+              double solid_wave_speed = 0.0) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   Outcome out;
   try {
     if (rank == 0) {
-      const fsi::fluid::TimeStepProposal p{fluid_stable, 0.8, fluid_fixed, "convective limit"};
+      fsi::fluid::TimeStepProposal p{fluid_stable, 0.8, fluid_fixed, "convective limit"};
+      p.fluid_cell_size = fluid_cell;
       const auto r = fsi::fluid::agree_time_step(p, TransportKind::mpmd, check);
       out.dt = r.dt;
       out.fixed = r.fixed;
     } else {
-      const fsi::solid::TimeStepProposal p{solid_stable, 0.5, solid_fixed, "h/c"};
+      fsi::solid::TimeStepProposal p{solid_stable, 0.5, solid_fixed, "h/c"};
+      p.cell_bound_wave_speed = solid_wave_speed;
       const auto r = fsi::solid::agree_time_step(p, TransportKind::mpmd, check);
       out.dt = r.dt;
       out.fixed = r.fixed;
@@ -89,6 +96,30 @@ TEST_F(TimeStepAgreement, FixedStepAboveTheCriticalStepIsRefusedUnlessUnchecked)
   const Outcome unchecked = agree(1e-3, 1e-4, 4e-5, std::nullopt, /*check=*/false);
   EXPECT_EQ(unchecked.error, "");
   EXPECT_EQ(unchecked.dt, 1e-4);
+}
+
+TEST_F(TimeStepAgreement, FluidCellLimitBindsOnlyASolidCoupledAtQuadraturePoints) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Fluid cells of 2 mm, solid shear waves of 40 m/s: 0.65 * 2e-3 / 40 = 3.25e-5 s, times the
+  // solid's safety 0.5, below the solid's own 0.5 * 4e-5.
+  const double cell_stable = fsi::coupler::kFluidCellFraction * 2e-3 / 40.0;
+  const Outcome quadrature = agree(1e-3, std::nullopt, 4e-5, std::nullopt, true, 2e-3, 40.0);
+  EXPECT_EQ(quadrature.error, "");
+  EXPECT_DOUBLE_EQ(quadrature.dt, 0.5 * cell_stable);
+  // Coupled at its nodes (no wave speed sent), the fluid's cell size changes nothing.
+  const Outcome nodes = agree(1e-3, std::nullopt, 4e-5, std::nullopt, true, 2e-3, 0.0);
+  EXPECT_EQ(nodes.dt, 0.5 * 4e-5);
+  // Without the fluid's half (no cell size), nothing either.
+  const Outcome no_cells = agree(1e-3, std::nullopt, 4e-5, std::nullopt, true, inf, 40.0);
+  EXPECT_EQ(no_cells.dt, 0.5 * 4e-5);
+  // A fixed step between the two limits is refused, naming the fluid-cell limit on both ranks.
+  const Outcome fixed = agree(1e-3, 3.5e-5, 4e-5, std::nullopt, true, 2e-3, 40.0);
+  EXPECT_NE(fixed.error.find("fluid-cell limit of the quadrature-point coupling"),
+            std::string::npos)
+      << fixed.error;
+  const Outcome fixed_below = agree(1e-3, 3e-5, 4e-5, std::nullopt, true, 2e-3, 40.0);
+  EXPECT_EQ(fixed_below.error, "");
+  EXPECT_EQ(fixed_below.dt, 3e-5);
 }
 
 TEST(TimeStepAgreementWithoutSharedWorld, NeedsAFixedStep) {

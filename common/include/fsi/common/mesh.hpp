@@ -99,6 +99,13 @@ struct Adjacency {
 /// cell order.
 Adjacency node_to_cells(const Mesh& mesh);
 
+/// @brief Smallest altitude of the vertex simplex of cell c: 2 area / longest edge (triangle),
+/// 3 volume / largest face (tetrahedron). The length an elastic wave must cross for the explicit
+/// coupling's stability limits (solid/coupled_critical_step.hpp).
+double smallest_altitude(const Mesh& mesh, std::int32_t c);
+/// @brief The smallest of smallest_altitude() over the cells (inf for a mesh without cells).
+double smallest_altitude(const Mesh& mesh);
+
 /// For each tagged facet f, the cell it bounds (cell[f]) and which local facet of that cell it is
 /// (local_facet[f], numbered as in facet_local_nodes: facet i is opposite vertex i).
 struct FacetCells {
