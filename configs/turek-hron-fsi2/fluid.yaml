@@ -1,7 +1,7 @@
 # Turek-Hron FSI2, fluid side (README.md): Re = 100, rho_f = 1000 kg/m^3, nu_f = 1e-3 m^2/s, mean
 # inflow 1 m/s (parabolic, peak 1.5 m/s) ramped up over 2 s as Turek & Hron do. The immersed method
 # (seed Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut out.
-# Validation resolution: 5 mm near the flag (mesh.size), the solid twice as fine (solid.yaml).
+# Validation resolution: 5 mm near the flag (mesh.size), the solid 1.5x as coarse (solid.yaml).
 mesh:
   file: fluid.geo
   size: 0.005
@@ -14,7 +14,7 @@ boundary_conditions:
   - {tag: cylinder, type: no_slip}
   - {tag: outlet, type: traction_free}
 time:
-  scheme: ssp_rk3
+  scheme: heun     # as turek-hron-fsi3: at the coupling's step, Heun is as accurate as SSP-RK3
   end_time: 15.0   # from rest; the large-amplitude flapping settles after about 10 s
 pressure_solver:
   type: direct

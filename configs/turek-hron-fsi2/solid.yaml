@@ -1,11 +1,13 @@
 # Turek-Hron FSI2, solid side (README.md): the elastic flag, St Venant-Kirchhoff, plane strain,
 # rho_s = 10000 kg/m^3 (10 rho_f: the extra inertia rho_s - rho_f is carried on the solid side),
 # nu_s = 0.4, mu_s = 0.5 MPa (E = 1.4 MPa), clamped to the cylinder.
-# In FSI mode (seed Algorithm 1) the flag moves with the fluid velocity interpolated at its nodes.
-# Its mesh is about twice as fine as the fluid's near the flag (seed sec. 2.3.2, the 2:1 rule).
+# In FSI mode (seed Algorithm 1) the flag moves with the fluid velocity, coupled at the quadrature
+# points of its cells (coupling.points below), with the solid mesh 1.5x as coarse as the fluid's
+# (as turek-hron-fsi3; docs/validation.md, "Coupling at quadrature points"). Coupled at its nodes,
+# twice as fine as the fluid (the seed's 2:1 rule), the flag does not flap at 10 or 7.5 mm.
 mesh:
   file: solid.geo
-  size: 0.0025
+  size: 0.0075     # 1.5 x fluid.yaml mesh.size: keep the ratio when changing the level
 material:
   law: st_venant_kirchhoff
   density: 10000
@@ -24,4 +26,6 @@ output:
 coupling:
   transport: {kind: mpmd}
   fluid_density: 1000
-  safety: 0.5
+  safety: 0.8      # of the smallest stable step, here the fluid-cell limit 0.65 h_f / c_s
+  points: quadrature
+  quadrature_degree: 6

@@ -1,10 +1,14 @@
 # Turek-Hron FSI3, solid side (README.md): the elastic flag, St Venant-Kirchhoff, plane strain,
 # rho_s = 1000 kg/m^3 (= rho_f), nu_s = 0.4, mu_s = 2 MPa (E = 5.6 MPa), clamped to the cylinder.
-# In FSI mode (seed Algorithm 1) the flag moves with the fluid velocity interpolated at its nodes.
-# Its mesh is about twice as fine as the fluid's near the flag (seed sec. 2.3.2, the 2:1 rule).
+# In FSI mode (seed Algorithm 1) the flag moves with the fluid velocity, here coupled at the
+# quadrature points of its cells (coupling.points below; Griffith & Luo's immersed FE coupling):
+# with it the solid mesh is 1.5x as COARSE as the fluid's near the flag. A solid finer than the
+# fluid, or as fine, drifts (docs/validation.md, "Coupling at quadrature points"). The seed's own
+# scheme, nodal coupling with the solid twice as fine (its 2:1 rule), is
+#   --set solid.coupling.points=nodes --set solid.mesh.size=0.0025
 mesh:
   file: solid.geo
-  size: 0.0025
+  size: 0.0075     # 1.5 x fluid.yaml mesh.size: keep the ratio when changing the level
 material:
   law: st_venant_kirchhoff
   density: 1000
@@ -23,4 +27,6 @@ output:
 coupling:
   transport: {kind: mpmd}
   fluid_density: 1000
-  safety: 0.8      # dt = 0.8 h_min / c_s, the critical step with a margin (a step well above it is caught: tests/fsi)
+  safety: 0.8      # dt = 0.8 x the smallest stable step (here the fluid-cell limit 0.65 h_f / c_s of the quadrature coupling; a step well above it is caught: tests/fsi)
+  points: quadrature
+  quadrature_degree: 6   # 12 points per tri6 cell: about 5 per fluid cell at 1.5:1
