@@ -77,7 +77,7 @@ CouplingPoints::CouplingPoints(const SolidModel& model, CouplingPointKind kind,
   else
     tabulate<3>(mesh, rule, model.density(), shape_, weight_);
   rhs_.assign(static_cast<std::size_t>(model.num_dofs()), 0.0);
-  density_.assign(rhs_.size(), 0.0);
+  force_density_.assign(rhs_.size(), 0.0);
   mass_solver_.factor(model.consistent_mass());
 }
 
@@ -164,8 +164,8 @@ void CouplingPoints::point_forces(std::span<const double> node_forces,
     return;
   }
   std::copy(node_forces.begin(), node_forces.end(), rhs_.begin());
-  mass_solver_.solve(rhs_, density_);  // G = M^-1 f
-  scatter(density_, point_forces);
+  mass_solver_.solve(rhs_, force_density_);  // G = M^-1 f
+  scatter(force_density_, point_forces);
 }
 
 }  // namespace fsi::solid
