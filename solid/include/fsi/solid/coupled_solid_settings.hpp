@@ -33,7 +33,7 @@ struct CoupledSolidSettings {
   double safety = 0.5;         ///< on the critical step
   bool check_time_step = true;
   bool extra_inertia = true;
-  double max_speed = 0.0;  ///< 0: no bound (non-finite velocities still stop the run)
+  double max_speed = 0.0;        ///< 0: no bound (non-finite velocities still stop the run)
   std::string points = "nodes";  ///< where the solid meets the fluid (coupling_points.hpp)
   int quadrature_degree = 4;     ///< of the cell rule whose points couple (points: quadrature)
 };

@@ -78,11 +78,11 @@ class CouplingPoints {
   int points_per_cell_ = 0;
   std::int64_t num_points_ = 0;
   std::int32_t num_nodes_ = 0;
-  const std::int32_t* cells_ = nullptr;  ///< the mesh's cell-node table (nodes_per_cell_ each)
-  std::vector<double> shape_;            ///< N_A(xi_q), nodes_per_cell_ per point of the rule
-  std::vector<double> weight_;           ///< w_q rho_0 |det J0| per coupling point
+  const std::int32_t* cells_ = nullptr;      ///< the mesh's cell-node table (nodes_per_cell_ each)
+  std::vector<double> shape_;                ///< N_A(xi_q), nodes_per_cell_ per point of the rule
+  std::vector<double> weight_;               ///< w_q rho_0 |det J0| per coupling point
   std::vector<double> rhs_, force_density_;  ///< work arrays (dim per node): b, and G = M^-1 f
-  LinearSolver mass_solver_;             ///< the consistent mass, factored once
+  LinearSolver mass_solver_;                 ///< the consistent mass, factored once
 };
 
 }  // namespace fsi::solid
