@@ -149,11 +149,21 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
                     common::cell_type_name(mesh.cell_type), " cells, rho_s = ", model.density(),
                     " kg/m^3, rho_f = ", c.coupled.fluid_density, " kg/m^3; ", reason.str());
 
+  // The coupler's "nodes" are the solid's coupling points (coupling_points.hpp): its nodes, or
+  // the quadrature points of its cells; the fluid does not know which. Built on every rank, so
+  // that a bad quadrature_degree stops them all before the first collective call.
+  CouplingPoints points(model, parse_coupling_point_kind(c.coupled.points, "coupling.points"),
+                        c.coupled.quadrature_degree);
+  if (points.kind() == CouplingPointKind::quadrature) {
+    common::log::info("coupling at ", points.num_points(), " quadrature points (",
+                      points.points_per_cell(), " per cell, degree ", c.coupled.quadrature_degree,
+                      "): velocity L2-projected onto the nodes, forces spread by the transpose");
+  }
+
   TimeStepProposal proposal{critical.dt, c.coupled.safety, c.solid.time.dt, reason.str()};
   // Coupled at quadrature points, the solid's pushes act on the fluid's nodal masses: the step is
   // also bound by the fluid's cells (time_step_agreement.hpp).
-  if (parse_coupling_point_kind(c.coupled.points, "coupling.points") ==
-      CouplingPointKind::quadrature)
+  if (points.kind() == CouplingPointKind::quadrature)
     proposal.cell_bound_wave_speed = critical.wave_speed;
   const AgreedTimeStep agreed =
       agree_time_step(proposal, c.coupled.transport.kind, c.coupled.check_time_step);
@@ -167,21 +177,10 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   if (cli.restart_dir)
     restart = read_coupled_solid_restart(comm, *cli.restart_dir, config_hash, model);
 
-  // The coupler's "nodes" are the solid's coupling points (coupling_points.hpp): its nodes, or
-  // the quadrature points of its cells. The fluid does not know which.
-  std::optional<CouplingPoints> points;
   std::vector<std::int64_t> ids;
   if (common::comm_rank(comm) == 0) {
-    points.emplace(model, parse_coupling_point_kind(c.coupled.points, "coupling.points"),
-                   c.coupled.quadrature_degree);
-    ids.resize(static_cast<std::size_t>(points->num_points()));
+    ids.resize(static_cast<std::size_t>(points.num_points()));
     std::iota(ids.begin(), ids.end(), std::int64_t{0});
-    if (points->kind() == CouplingPointKind::quadrature) {
-      common::log::info("coupling at ", points->num_points(), " quadrature points (",
-                        points->points_per_cell(), " per cell, degree ",
-                        c.coupled.quadrature_degree,
-                        "): velocity L2-projected onto the nodes, forces spread by the transpose");
-    }
   }
   coupler::SolidCouplingSettings cs;
   cs.shared = shared_settings(agreed.dt, c);
@@ -213,8 +212,8 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
                                                       << restart->step << ", the end of this run ("
                                                       << rs.steps
                                                       << " steps): raise time.end_time to run on");
-  CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers, guard,
-                        points ? &*points : nullptr, restart ? &*restart : nullptr);
+  CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers, guard, &points,
+                        restart ? &*restart : nullptr);
   loop.run();
   write_solid_summary(comm, run, model, critical, loop, timers, relaxation,
                       static_cast<std::int64_t>(ids.size()));

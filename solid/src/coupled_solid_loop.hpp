@@ -59,9 +59,9 @@ class CoupledSolidLoop {
   /// solid-qoi.csv). `points` are located in the model's mesh; the first is the tip.
   /// @note Collective over comm (the solid program's communicator).
   /// With `restart`, the state resumes there (and the series continues after its step).
-  /// `coupling_points` (rank 0; null elsewhere): where the solid meets the fluid, the coupling's
-  /// "nodes". `guard` decides the checkpoints and stops, agreed with the fluid's through the
-  /// coupling.
+  /// `coupling_points`: where the solid meets the fluid, the coupling's "nodes" (rank 0 uses them;
+  /// not null there). `guard` decides the checkpoints and stops, agreed with the fluid's through
+  /// the coupling.
   CoupledSolidLoop(MPI_Comm comm, const SolidModel& model, coupler::SolidCoupling& coupling,
                    const std::vector<PointSettings>& points, const CoupledSolidRunSettings& run,
                    const common::RunDirectory& dir, common::Timers& timers, common::RunGuard& guard,
