@@ -65,10 +65,14 @@ AgreedTimeStep agree_time_step(const TimeStepProposal& mine, TransportKind trans
     }
     safe = std::min(safe, cell_safety * cell_stable);
   }
-  const std::string stable_source = cells_set_stable
-                                        ? cell_reason
-                                        : (mine_sets_stable ? "this program: " + mine.stable_reason
-                                                            : std::string("the partner program"));
+  // What sets the stable step, for the log ("this program: why") and the refusal ("this program
+  // (why)").
+  const auto stable_source = [&](const char* open, const char* close) {
+    if (cells_set_stable)
+      return cell_reason;
+    return mine_sets_stable ? std::string("this program") + open + mine.stable_reason + close
+                            : std::string("the partner program");
+  };
 
   AgreedTimeStep out;
   out.stable = stable;
@@ -81,10 +85,7 @@ AgreedTimeStep agree_time_step(const TimeStepProposal& mine, TransportKind trans
                      "it from both for the automatic step");
     FSI_CHECK(!do_check || fixed_min <= stable,
               "time.dt = " << fixed_min << " s is above the stable step " << stable << " s of "
-                           << (cells_set_stable
-                                   ? cell_reason
-                                   : (mine_sets_stable ? "this program (" + mine.stable_reason + ")"
-                                                       : std::string("the partner program")))
+                           << stable_source(" (", ")")
                            << ": the explicit coupling would blow up. Lower time.dt, remove it "
                               "for the automatic step, or set coupling.check_time_step: false "
                               "to run anyway");
@@ -95,7 +96,7 @@ AgreedTimeStep agree_time_step(const TimeStepProposal& mine, TransportKind trans
     out.dt = safe;
     why << "dt = " << out.dt
         << " s automatic: the smallest of the stable steps times their safety factors "
-        << "(stable step " << stable << " s, set by " << stable_source << ")";
+        << "(stable step " << stable << " s, set by " << stable_source(": ", "") << ")";
   }
   if (!cell_reason.empty() && !cells_set_stable)
     why << "; " << cell_reason;

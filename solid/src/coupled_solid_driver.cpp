@@ -215,8 +215,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers, guard, &points,
                         restart ? &*restart : nullptr);
   loop.run();
-  write_solid_summary(comm, run, model, critical, loop, timers, relaxation,
-                      static_cast<std::int64_t>(ids.size()));
+  write_solid_summary(comm, run, model, critical, loop, timers, relaxation, points.num_points());
   {
     common::ScopedTimer t(timers, "coupling finalize");
     coupling.finalize(loop.last_control());  // the fluid writes the final checkpoint on request
