@@ -35,4 +35,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   target_link_libraries(fluid PRIVATE fsi::fluid)
   # Its keys go into docs/config.md (tests/config: update_config_reference, config_reference_uptodate).
   set_property(GLOBAL APPEND PROPERTY FSI_CONFIG_REFERENCE_PROGRAMS fluid)
+  # Re-analyse a finished coupled run's statistics with other settings (no re-run).
+  add_executable(fsi-statistics app/fsi_statistics.cpp)
+  target_link_libraries(fsi-statistics PRIVATE fsi::fluid)
 endif()

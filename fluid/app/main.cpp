@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
         std::cout << fsi::common::cli::help_text("fluid", fsi::fluid::kFluidProgramDescription);
     } else if (options.print_config_reference) {
       if (rank == 0)
-        std::cout << fsi::common::config::reference_markdown({fsi::fluid::fluid_config_schema()});
+        std::cout << fsi::common::config::reference_markdown(
+            {fsi::fluid::coupled_fluid_config_schema()});
     } else {
       fsi::common::log::configure("fluid", MPI_COMM_WORLD, options.log_level);
       fsi::common::log::set_all_ranks(options.log_all_ranks);

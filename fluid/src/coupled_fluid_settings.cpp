@@ -2,6 +2,7 @@
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 
 #include "fsi/common/config_document.hpp"
+#include "fsi/fluid/fluid_config.hpp"
 
 namespace fsi::fluid {
 namespace {
@@ -133,6 +134,15 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
                              .positive()
                              .less_than(1.0)
                              .or_default(s.periodic_tolerance);
+  s.force_harmonics =
+      b.get<int>("force_harmonics")
+          .doc(
+              "drag and lift statistics from their first N harmonics of the tip's y frequency, "
+              "over the tip's periodic window: removes the high-frequency content the immersed "
+              "coupling adds to forces (0: max and min of the raw signal)")
+          .min(0)
+          .max(100)
+          .or_default(s.force_harmonics);
   common::config::Block reference =
       b.block("reference")
           .doc(
@@ -145,6 +155,14 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
     }
   }
   return s;
+}
+
+common::config::Schema coupled_fluid_config_schema() {
+  return {"fluid", "fluid.yaml: the Navier-Stokes solver (fluid program), standalone or coupled",
+          [](common::config::Block& root) {
+            (void)read_fluid_config(root, "fluid.yaml");
+            (void)read_coupled_fluid_settings(root);  // the coupled driver's block
+          }};
 }
 
 }  // namespace fsi::fluid

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "fsi/common/error.hpp"
@@ -69,6 +71,104 @@ double relative_change(double current, double earlier) {
   return std::abs(current - earlier) / std::max(std::abs(current), 1e-300);
 }
 
+/// The reason a signal cannot be analysed (empty: it can).
+std::string unusable_signal(std::span<const double> t, std::span<const double> y) {
+  if (y.size() < 3)
+    return "fewer than 3 samples";
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (!std::isfinite(y[i])) {
+      std::ostringstream os;
+      os << "non-finite sample at t = " << t[i];
+      return os.str();
+    }
+  }
+  return {};
+}
+
+/// The samples of y on [a, b], with the end values interpolated linearly.
+struct Samples {
+  std::vector<double> t, y;
+};
+Samples clip(std::span<const double> t, std::span<const double> y, double a, double b) {
+  FSI_ASSERT(t.front() <= a && b <= t.back() && a < b,
+             "window [" << a << ", " << b << "] outside the signal [" << t.front() << ", "
+                        << t.back() << "]");
+  auto value_at = [&](double time) {
+    const auto it = std::upper_bound(t.begin(), t.end(), time);
+    const std::size_t j =
+        std::clamp<std::size_t>(static_cast<std::size_t>(it - t.begin()), 1, t.size() - 1);
+    const double s = (time - t[j - 1]) / (t[j] - t[j - 1]);
+    return y[j - 1] + s * (y[j] - y[j - 1]);
+  };
+  Samples out;
+  out.t.push_back(a);
+  out.y.push_back(value_at(a));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] > a && t[i] < b) {
+      out.t.push_back(t[i]);
+      out.y.push_back(y[i]);
+    }
+  }
+  out.t.push_back(b);
+  out.y.push_back(value_at(b));
+  return out;
+}
+
+/// y on [a, b] projected onto 1, cos(w_k tau), sin(w_k tau), w_k = 2 pi k periods / (b - a),
+/// tau = t - a, k = 1..K (trapezoidal rule on the samples; the basis is orthogonal over whole
+/// periods).
+struct HarmonicFit {
+  double a = 0.0, omega = 0.0;  ///< window start; angular frequency of harmonic 1
+  double constant = 0.0;
+  std::vector<double> cosine, sine;  ///< index k - 1
+
+  double operator()(double time) const {
+    double value = constant;
+    const double tau = time - a;
+    for (std::size_t k = 1; k <= cosine.size(); ++k) {
+      const double phase = omega * static_cast<double>(k) * tau;
+      value += cosine[k - 1] * std::cos(phase) + sine[k - 1] * std::sin(phase);
+    }
+    return value;
+  }
+};
+
+HarmonicFit fit_harmonics(const Samples& s, int periods, int harmonics) {
+  HarmonicFit fit;
+  fit.a = s.t.front();
+  const double length = s.t.back() - fit.a;
+  fit.omega = 2.0 * std::numbers::pi * periods / length;
+  fit.cosine.assign(static_cast<std::size_t>(harmonics), 0.0);
+  fit.sine.assign(static_cast<std::size_t>(harmonics), 0.0);
+  for (std::size_t i = 0; i + 1 < s.t.size(); ++i) {
+    const double half_dt = 0.5 * (s.t[i + 1] - s.t[i]);
+    fit.constant += half_dt * (s.y[i] + s.y[i + 1]);
+    for (std::size_t k = 1; k <= fit.cosine.size(); ++k) {
+      const double w = fit.omega * static_cast<double>(k);
+      const double p0 = w * (s.t[i] - fit.a), p1 = w * (s.t[i + 1] - fit.a);
+      fit.cosine[k - 1] += half_dt * (s.y[i] * std::cos(p0) + s.y[i + 1] * std::cos(p1));
+      fit.sine[k - 1] += half_dt * (s.y[i] * std::sin(p0) + s.y[i + 1] * std::sin(p1));
+    }
+  }
+  fit.constant /= length;
+  for (std::size_t k = 0; k < fit.cosine.size(); ++k) {
+    fit.cosine[k] *= 2.0 / length;
+    fit.sine[k] *= 2.0 / length;
+  }
+  return fit;
+}
+
+/// Max and min of the reconstruction on an even grid of `points` over [a, b].
+Range reconstructed_range(const HarmonicFit& fit, double a, double b, int points) {
+  Range r{fit(a), fit(a)};
+  for (int i = 1; i < points; ++i) {
+    const double value = fit(a + (b - a) * i / (points - 1));
+    r.min = std::min(r.min, value);
+    r.max = std::max(r.max, value);
+  }
+  return r;
+}
+
 }  // namespace
 
 PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
@@ -77,18 +177,9 @@ PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
   FSI_ASSERT(t.size() == y.size(), "t has " << t.size() << " samples, y " << y.size());
   FSI_ASSERT(settings.window_periods >= 1, "window_periods " << settings.window_periods);
   PeriodicSignalStatistics out;
-  if (y.size() < 3) {
-    out.reason = "fewer than 3 samples";
+  out.reason = unusable_signal(t, y);
+  if (!out.reason.empty())
     return out;
-  }
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    if (!std::isfinite(y[i])) {
-      std::ostringstream os;
-      os << "non-finite sample at t = " << t[i];
-      out.reason = os.str();
-      return out;
-    }
-  }
 
   // Step 1: the midline of the last third of the signal, and its upward crossings.
   const double t_last_third = t.back() - (t.back() - t.front()) / 3.0;
@@ -102,6 +193,7 @@ PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
   const std::vector<double> crossings =
       upward_crossings(t, y, midline, settings.hysteresis * spread);
   out.periods = crossings.empty() ? 0 : static_cast<int>(crossings.size()) - 1;
+  out.crossings = crossings;
   if (out.periods < settings.window_periods) {
     std::ostringstream os;
     os << "only " << out.periods << " full period(s) found, " << settings.window_periods
@@ -142,6 +234,84 @@ PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
     std::ostringstream os;
     os << "the amplitude still changes by " << 100.0 * out.amplitude_change
        << " % between periods (tolerance " << 100.0 * settings.tolerance << " %): run longer";
+    out.reason = os.str();
+  }
+  return out;
+}
+
+PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
+                                                    std::span<const double> y,
+                                                    std::span<const double> base_crossings,
+                                                    const HarmonicSettings& settings) {
+  FSI_ASSERT(t.size() == y.size(), "t has " << t.size() << " samples, y " << y.size());
+  FSI_ASSERT(
+      settings.window_periods >= 1 && settings.harmonics >= 1 && settings.samples_per_period >= 4,
+      "window_periods " << settings.window_periods << ", harmonics " << settings.harmonics
+                        << ", samples_per_period " << settings.samples_per_period);
+  PeriodicSignalStatistics out;
+  out.reason = unusable_signal(t, y);
+  if (!out.reason.empty())
+    return out;
+  const std::size_t window = static_cast<std::size_t>(settings.window_periods);
+  out.crossings.assign(base_crossings.begin(), base_crossings.end());
+  out.periods = base_crossings.empty() ? 0 : static_cast<int>(base_crossings.size()) - 1;
+  if (base_crossings.size() < window + 1) {
+    std::ostringstream os;
+    os << "the base signal has " << out.periods << " full period(s), " << window
+       << " needed: run longer";
+    out.reason = os.str();
+    return out;
+  }
+  const std::size_t last = base_crossings.size() - 1;
+  out.window_start = base_crossings[last - window];
+  out.window_end = base_crossings[last];
+
+  auto analyse = [&](double a, double b) {
+    const Samples s = clip(t, y, a, b);
+    const HarmonicFit fit = fit_harmonics(s, settings.window_periods, settings.harmonics);
+    return std::pair{
+        fit,
+        reconstructed_range(fit, a, b, settings.samples_per_period * settings.window_periods + 1)};
+  };
+  const auto [fit, range] = analyse(out.window_start, out.window_end);
+  out.mean = 0.5 * (range.max + range.min);
+  out.amplitude = 0.5 * (range.max - range.min);
+  std::size_t strongest = 1;
+  for (std::size_t k = 1; k <= fit.cosine.size(); ++k) {
+    if (std::hypot(fit.cosine[k - 1], fit.sine[k - 1]) >
+        std::hypot(fit.cosine[strongest - 1], fit.sine[strongest - 1]))
+      strongest = k;
+  }
+  out.frequency = static_cast<double>(strongest) * settings.window_periods /
+                  (out.window_end - out.window_start);
+  const Samples s = clip(t, y, out.window_start, out.window_end);
+  double square = 0.0;
+  for (std::size_t i = 0; i + 1 < s.t.size(); ++i) {
+    const double r0 = s.y[i] - fit(s.t[i]), r1 = s.y[i + 1] - fit(s.t[i + 1]);
+    square += 0.5 * (s.t[i + 1] - s.t[i]) * (r0 * r0 + r1 * r1);
+  }
+  out.residual_rms = std::sqrt(square / (out.window_end - out.window_start));
+  const Range raw = range_between(t, y, out.window_start, out.window_end);
+  out.raw_mean = 0.5 * (raw.max + raw.min);
+  out.raw_amplitude = 0.5 * (raw.max - raw.min);
+  out.valid = true;
+
+  if (base_crossings.size() < 2 * window + 1) {
+    std::ostringstream os;
+    os << "the base signal has " << out.periods << " full period(s): " << 2 * window
+       << " are needed to compare two windows";
+    out.reason = os.str();
+    return out;
+  }
+  const auto [earlier_fit, earlier] =
+      analyse(base_crossings[last - 2 * window], base_crossings[last - window]);
+  out.amplitude_change = relative_change(out.amplitude, 0.5 * (earlier.max - earlier.min));
+  out.periodic = out.amplitude_change <= settings.tolerance;
+  if (!out.periodic) {
+    std::ostringstream os;
+    os << "the amplitude of its first " << settings.harmonics << " harmonics changes by "
+       << 100.0 * out.amplitude_change << " % from the window before (tolerance "
+       << 100.0 * settings.tolerance << " %): run longer";
     out.reason = os.str();
   }
   return out;

@@ -27,7 +27,7 @@ add_executable(fsi_program_test fsi_program_test.cpp)
 target_link_libraries(fsi_program_test PRIVATE fsi::fluid GTest::gtest GTest::gtest_main)
 set_target_properties(fsi_program_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 if(TARGET fluid AND TARGET solid)
-  add_dependencies(fsi_program_test fluid solid)
+  add_dependencies(fsi_program_test fluid solid fsi-statistics)
 endif()
 set(_fsi_program_cases
     "fsi_regression.np1|FsiRegression.TipAfter500StepsOnOneFluidRank|regression,coupling"
@@ -47,7 +47,9 @@ set(_fsi_program_cases
     "fsi_stability.strong_deformation|FsiStability.StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCell|coupling"
     "fsirun.mpmd_command|Fsirun.ComposesTheMpmdCommandOfACoupledScene|unit"
     "fsirun.alone|Fsirun.RunsAOneProgramSceneAlone|unit"
-    "fsirun.unknown_scene|Fsirun.RefusesAnUnknownSceneListingTheKnownOnes|unit")
+    "fsirun.unknown_scene|Fsirun.RefusesAnUnknownSceneListingTheKnownOnes|unit"
+    "fsi_statistics.reanalyse|FsiStatistics.ReanalysesARunDirectoryWithOtherSettings|unit"
+    "fsi_statistics.bad_input|FsiStatistics.RefusesWhatIsNotACoupledRunDirectory|unit,badinput")
 foreach(_case IN LISTS _fsi_program_cases)
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)

@@ -32,25 +32,31 @@ struct ProgramRun {
   fs::path dir;
 };
 
-/// Run fsirun on a scene (default: configs/fsi-tiny) into a fresh directory of the build tree.
-ProgramRun fsirun(const std::string& name, const std::vector<std::string>& args,
-                  const std::string& scene = "fsi-tiny") {
+/// Run a shell command; its status and its output (stdout and stderr).
+ProgramRun run_command(const std::string& command) {
   ProgramRun run;
-  run.dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
-  fs::remove_all(run.dir);  // this test's own directory, so the run never needs --force
-  std::ostringstream cmd;
-  cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsirun").string() << "' '"
-      << (env_path("FSI_SOURCE_DIR") / "configs" / scene).string() << "' --no-plot --output '"
-      << run.dir.string() << "'";
-  for (const auto& a : args) cmd << " '" << a << "'";
-  cmd << " 2>&1";
-  FILE* pipe = popen(cmd.str().c_str(), "r");
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe)
     return run;
   std::array<char, 4096> buffer{};
   while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
   const int raw = pclose(pipe);
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
+  return run;
+}
+
+/// Run fsirun on a scene (default: configs/fsi-tiny) into a fresh directory of the build tree.
+ProgramRun fsirun(const std::string& name, const std::vector<std::string>& args,
+                  const std::string& scene = "fsi-tiny") {
+  const fs::path dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
+  fs::remove_all(dir);  // this test's own directory, so the run never needs --force
+  std::ostringstream cmd;
+  cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsirun").string() << "' '"
+      << (env_path("FSI_SOURCE_DIR") / "configs" / scene).string() << "' --no-plot --output '"
+      << dir.string() << "'";
+  for (const auto& a : args) cmd << " '" << a << "'";
+  ProgramRun run = run_command(cmd.str());
+  run.dir = dir;
   return run;
 }
 
@@ -312,6 +318,86 @@ TEST(Fsirun, RefusesAnUnknownSceneListingTheKnownOnes) {
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_NE(run.output.find("no scene"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("turek-hron-fsi3"), std::string::npos) << run.output;
+}
+
+// --- fsi-statistics: re-analysing a finished run
+// -----------------------------------------------------------------------------
+
+/// A run directory as a coupled run leaves it, as far as fsi-statistics reads it: the resolved
+/// fluid config (its coupling block) and qoi.csv. The tip: 34.38 mm at 5.3 Hz (FSI3's uy); the
+/// lift: 2.22 + 149.78 sin at the tip's frequency plus a 45 N tone at 110.7 Hz, the kind of
+/// content the immersed coupling adds to forces (fluid/coupled_statistics.hpp).
+fs::path synthetic_run_directory(const std::string& name) {
+  const fs::path dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "fluid.config.resolved.yaml")
+      << "coupling:\n  reference: {lift_amplitude: 149.78, tip_y_amplitude: 34.38e-3}\n";
+  std::ofstream csv(dir / "qoi.csv");
+  csv << "time,tip_x,tip_y,drag,lift\n";
+  const double pi = 3.14159265358979323846, f = 5.3;
+  for (int i = 0; i <= 6000; ++i) {
+    const double t = 3e-4 * i;
+    csv << t << "," << -2.69e-3 + 2.53e-3 * std::cos(4 * pi * f * t) << ","
+        << 34.38e-3 * std::sin(2 * pi * f * t) << "," << 457.3 + 22.66 * std::sin(4 * pi * f * t)
+        << "," << 2.22 + 149.78 * std::sin(2 * pi * f * t + 0.7) + 45 * std::sin(2 * pi * 110.7 * t)
+        << "\n";
+  }
+  return dir;
+}
+
+ProgramRun fsi_statistics(const fs::path& dir, const std::string& args = "") {
+  std::ostringstream cmd;  // a stream, not operator+ chains (GCC 12's false -Wrestrict on those)
+  cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsi-statistics").string() << "' '"
+      << dir.string() << "' " << args;
+  return run_command(cmd.str());
+}
+
+double summary_value(const fs::path& file, const std::string& key) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key + ": ", 0) == 0)
+      return std::stod(line.substr(key.size() + 2));
+  }
+  ADD_FAILURE() << key << " not in " << file;
+  return std::nan("");
+}
+
+TEST(FsiStatistics, ReanalysesARunDirectoryWithOtherSettings) {
+  const fs::path dir = synthetic_run_directory("statistics_synthetic");
+  const ProgramRun filtered = fsi_statistics(dir);
+  ASSERT_EQ(filtered.status, 0) << filtered.output;
+  EXPECT_NE(filtered.output.find("lift_amplitude"), std::string::npos) << filtered.output;
+  // The tone leaks ~0.7 N into the kept harmonics (tests/fsi/statistics_test.cpp): 1 %.
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_amplitude"), 149.78, 1.5);
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_frequency"), 5.3, 0.01);
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "drag_frequency"), 10.6, 0.02);
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "tip_y_amplitude_error"), 0.0, 1e-3);
+  // The raw samples' max and min over the same window carry the tone (~45 N wider).
+  EXPECT_GT(summary_value(dir / "statistics.yaml", "lift_raw_amplitude"), 149.78 + 30.0);
+  // force_harmonics 0, the raw rules on the force itself: the tone's midline crossings split
+  // the periods, and the amplitude is off by tens of N (117.5 N here).
+  const ProgramRun raw = fsi_statistics(dir, "--set coupling.force_harmonics=0");
+  ASSERT_EQ(raw.status, 0) << raw.output;
+  EXPECT_GT(std::abs(summary_value(dir / "statistics.yaml", "lift_amplitude") - 149.78), 10.0);
+}
+
+TEST(FsiStatistics, RefusesWhatIsNotACoupledRunDirectory) {
+  const fs::path empty = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / "statistics_empty";
+  fs::remove_all(empty);
+  fs::create_directories(empty);
+  const ProgramRun missing = fsi_statistics(empty);
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_NE(missing.output.find("fluid.config.resolved.yaml not found"), std::string::npos)
+      << missing.output;
+  const fs::path dir = synthetic_run_directory("statistics_bad_set");
+  const ProgramRun bad = fsi_statistics(dir, "--set coupling.force_harmonics=-1");
+  EXPECT_EQ(bad.status, 1) << bad.output;
+  EXPECT_NE(bad.output.find("force_harmonics"), std::string::npos) << bad.output;
+  const ProgramRun other = fsi_statistics(dir, "--set time.end_time=3");
+  EXPECT_EQ(other.status, 1) << other.output;
+  EXPECT_NE(other.output.find("only coupling.* keys"), std::string::npos) << other.output;
 }
 
 }  // namespace

@@ -1,14 +1,17 @@
 // The periodic-state statistics of coupled runs (fluid/coupled_statistics.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "fsi/fluid/coupled_statistics.hpp"
 
 namespace {
 
+using fsi::fluid::harmonic_signal_statistics;
 using fsi::fluid::periodic_signal_statistics;
 
 struct Signal {
@@ -103,6 +106,96 @@ TEST(PeriodicStatistics, ConstantAndNonFiniteSignalsAreRefusedWithAReason) {
   r = periodic_signal_statistics(bad.t, bad.y);
   EXPECT_FALSE(r.valid);
   EXPECT_NE(r.reason.find("non-finite"), std::string::npos) << r.reason;
+}
+
+// Harmonic statistics of forces, over the tip's periods. The tip: uy = 34.38 mm sin(2 pi 5.3 t),
+// FSI3's reference. The "lift": FSI3's reference mean and amplitude plus a third harmonic, and two
+// tones near 110 and 123 Hz of 45 and 40 N like those the immersed coupling puts into the forces
+// (coupled_statistics.hpp), which are not harmonics of 5.3 Hz.
+constexpr double kTipFrequency = 5.3;
+double tip_y(double t) {
+  return 34.38e-3 * std::sin(2 * kPi * kTipFrequency * t);
+}
+double lift_clean(double t) {
+  const double w = 2 * kPi * kTipFrequency;
+  return 2.22 + 149.78 * std::sin(w * t + 0.7) + 12.0 * std::sin(3 * w * t + 0.2);
+}
+double lift_noise(double t) {
+  return 45.0 * std::sin(2 * kPi * 110.7 * t) + 40.0 * std::sin(2 * kPi * 123.3 * t + 1.0);
+}
+
+/// Max and min of f over [a, b] by dense sampling.
+template <class F>
+std::pair<double, double> dense_range(F f, double a, double b) {
+  double lo = f(a), hi = f(a);
+  for (int i = 1; i <= 200000; ++i) {
+    const double v = f(a + (b - a) * i / 200000.0);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return {lo, hi};
+}
+
+TEST(HarmonicStatistics, ForceNoiseIsRemovedAndThePeriodicPartKept) {
+  const Signal tip = sample(tip_y, 2.0, 3e-4);
+  const Signal lift = sample([](double t) { return lift_clean(t) + lift_noise(t); }, 2.0, 3e-4);
+  const auto base = periodic_signal_statistics(tip.t, tip.y);
+  ASSERT_TRUE(base.valid) << base.reason;
+  const auto r = harmonic_signal_statistics(lift.t, lift.y, base.crossings);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_TRUE(r.periodic) << r.reason;
+  EXPECT_DOUBLE_EQ(r.window_start, base.window_start);
+  EXPECT_DOUBLE_EQ(r.window_end, base.window_end);
+  const auto [lo, hi] = dense_range(lift_clean, r.window_start, r.window_end);
+  // The tones are not harmonics of the window, so a little of them leaks into harmonics 1-10:
+  // about 45 N / (pi x 2 periods x 10 harmonics away) ~ 0.7 N per coefficient, so 1 % of the
+  // 150 N amplitude is the bound.
+  EXPECT_NEAR(r.amplitude, 0.5 * (hi - lo), 0.01 * 149.78);
+  EXPECT_NEAR(r.mean, 0.5 * (hi + lo), 0.01 * 149.78);
+  EXPECT_NEAR(r.frequency, kTipFrequency, 1e-3 * kTipFrequency);
+  // What was removed is the noise: its rms is sqrt(45^2 + 40^2) / sqrt(2) = 42.6 N.
+  EXPECT_NEAR(r.residual_rms, std::hypot(45.0, 40.0) / std::sqrt(2.0), 1.0);
+  // The control: max and min of the raw samples are the noise's, about 85 N too wide.
+  EXPECT_GT(r.raw_amplitude, 0.5 * (hi - lo) + 50.0);
+}
+
+TEST(HarmonicStatistics, DragAtTwiceTheTipFrequencyReportsItsOwnFrequency) {
+  const Signal tip = sample(tip_y, 2.0, 3e-4);
+  const double w = 2 * kPi * kTipFrequency;
+  const Signal drag =
+      sample([&](double t) { return 457.3 + 22.66 * std::sin(2 * w * t + 0.3) + lift_noise(t); },
+             2.0, 3e-4);
+  const auto base = periodic_signal_statistics(tip.t, tip.y);
+  const auto r = harmonic_signal_statistics(drag.t, drag.y, base.crossings);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_NEAR(r.frequency, 2 * kTipFrequency, 2e-3 * kTipFrequency);
+  EXPECT_NEAR(r.mean, 457.3, 0.5);
+  EXPECT_NEAR(r.amplitude, 22.66, 1.0);  // the tones' leakage, ~0.7 N per coefficient as above
+}
+
+TEST(HarmonicStatistics, GrowingForceIsNotPeriodic) {
+  const Signal tip = sample(tip_y, 2.0, 3e-4);
+  const Signal lift =
+      sample([](double t) { return (1.0 + 0.1 * t) * lift_clean(t) + lift_noise(t); }, 2.0, 3e-4);
+  const auto base = periodic_signal_statistics(tip.t, tip.y);
+  const auto r = harmonic_signal_statistics(lift.t, lift.y, base.crossings);
+  ASSERT_TRUE(r.valid) << r.reason;
+  // Two periods (0.377 s) later the amplitude is 1 + 0.0377 / 1.18 ~ 3 % larger: over 2 %.
+  EXPECT_FALSE(r.periodic);
+  EXPECT_GT(r.amplitude_change, 0.02);
+  EXPECT_NE(r.reason.find("run longer"), std::string::npos) << r.reason;
+}
+
+TEST(HarmonicStatistics, TooFewBasePeriodsGiveNoStatistics) {
+  const Signal lift = sample(lift_clean, 2.0, 3e-4);
+  const std::vector<double> one_period{0.5, 0.5 + 1 / kTipFrequency};
+  const auto r = harmonic_signal_statistics(lift.t, lift.y, one_period);
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.reason.find("run longer"), std::string::npos) << r.reason;
+  const std::vector<double> two_periods{0.5, 0.5 + 1 / kTipFrequency, 0.5 + 2 / kTipFrequency};
+  const auto short_run = harmonic_signal_statistics(lift.t, lift.y, two_periods);
+  ASSERT_TRUE(short_run.valid) << short_run.reason;
+  EXPECT_FALSE(short_run.periodic);  // nothing to compare the window with
 }
 
 }  // namespace

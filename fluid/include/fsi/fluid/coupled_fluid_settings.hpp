@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "fsi/common/config_block.hpp"
+#include "fsi/common/config_reference.hpp"
 #include "fsi/coupler/settings.hpp"
 
 namespace fsi::fluid {
@@ -43,6 +44,9 @@ struct CoupledFluidSettings {
   /// Periodic statistics: relative agreement of the last two periods' amplitudes with the two
   /// before, for the state to count as periodic (Turek-Hron statistics, coupled_statistics.hpp).
   double periodic_tolerance = 0.02;
+  /// Drag and lift statistics from their first N harmonics of the tip's y frequency over the
+  /// tip's periodic window (0: from the raw signal like the displacement; coupled_statistics.hpp).
+  int force_harmonics = 10;
 };
 
 /// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that
@@ -54,6 +58,11 @@ bool config_is_coupled(const std::filesystem::path& config_file);
 /// Every key is documented where it is read (coupled_fluid_settings.cpp); errors name
 /// file:line:column and the key path.
 std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::Block root);
+
+/// @brief The fluid program's whole config schema for docs/config.md: fluid.yaml's keys and the
+/// coupled driver's `coupling` block (fluid_config_schema() has the first only, since the solver
+/// library cannot see this one).
+common::config::Schema coupled_fluid_config_schema();
 
 /// @brief Read a `transport:` block into the coupler's struct (kind, address_file, host, port,
 /// connect_timeout, exchange_timeout). The solid's `coupling.transport` block has the same keys.

@@ -15,8 +15,19 @@
 //     refined by a parabola through the three samples around each.
 // A signal that never becomes periodic still gets statistics over its last periods, marked
 // `periodic = false` with the reason, so a run that was too short says so instead of passing.
+//
+// Forces of an immersed body carry high-frequency content the displacement does not: the flag's
+// force is the difference of the spread elastic force and the inertia m a, with a differenced from
+// the interpolated velocity, and both jump as the coupling points cross fluid cells (on FSI3 at
+// 7.5 mm, components near 100-120 Hz of 45 N beside a 138 N fundamental at 5.2 Hz). Their max and
+// min measure that noise, not the flow. harmonic_signal_statistics() therefore takes the force's
+// statistics over the *tip's* periodic window, from the force's first K harmonics of the tip's
+// frequency: the Fourier projection onto cos/sin(2 pi k t / T), k = 0..K, over whole periods T,
+// is exact for the periodic part up to K and removes the rest; mean, amplitude and frequency are
+// then those of the reconstruction, by the same rules as above.
 #include <span>
 #include <string>
+#include <vector>
 
 namespace fsi::fluid {
 
@@ -37,6 +48,12 @@ struct PeriodicSignalStatistics {
   /// Largest relative change of amplitude found by step 3 (how far from periodic).
   double amplitude_change = 0.0;
   std::string reason;  ///< why not valid / not periodic
+  /// Upward midline crossings (s), the period boundaries; the base of harmonic statistics.
+  std::vector<double> crossings;
+  /// Harmonic statistics only: RMS of the signal minus its reconstruction over the window (what
+  /// the filter removed), and the raw samples' (max + min) / 2 and (max - min) / 2 there.
+  double residual_rms = 0.0;
+  double raw_mean = 0.0, raw_amplitude = 0.0;
 };
 
 /// @brief Statistics of y(t) (t strictly increasing, same size as y) over its detected periodic
@@ -44,5 +61,22 @@ struct PeriodicSignalStatistics {
 PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> y,
                                                     const PeriodicSettings& settings = {});
+
+struct HarmonicSettings {
+  int harmonics = 10;       ///< K: harmonics of the base frequency kept
+  int window_periods = 2;   ///< base periods the statistics are taken over
+  double tolerance = 0.02;  ///< periodic when the window's amplitude agrees with the one before
+  int samples_per_period = 400;  ///< reconstruction points per base period, for max and min
+};
+
+/// @brief Statistics of y(t) from its first K harmonics over the last `window_periods` periods
+/// delimited by `base_crossings` (the crossings of the signal that sets the period, e.g. the tip's
+/// y displacement). Frequency: that of the strongest harmonic k >= 1. Periodic: the
+/// reconstruction's amplitude over the window agrees with that over the window_periods periods
+/// before within `tolerance` (needs 2 window_periods + 1 crossings). See the file comment.
+PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
+                                                    std::span<const double> y,
+                                                    std::span<const double> base_crossings,
+                                                    const HarmonicSettings& settings = {});
 
 }  // namespace fsi::fluid
