@@ -1,10 +1,15 @@
 #!/usr/bin/env python3
 """bench/fsi/table.py RUN_DIR... — the FSI rows of docs/validation.md from coupled runs' summary.yaml.
 
+A run directory that also holds statistics.yaml (written by build/bin/fsi-statistics RUN_DIR, which
+re-analyses a finished run, e.g. a run made before drag and lift were filtered) takes its
+statistics from there; its footer line says so.
+
 For each run: the six tip quantities and the forces with their errors against Turek & Hron (2006)
 (the reference the seed's Table 1 uses; in summary.yaml as <key>_error) and against the refined
 2010 values, then dt, steps, wall time and ranks. Prints Markdown. No dependencies beyond Python 3.
 """
+import os
 import sys
 
 # Turek et al. (2010) refined FSI3 reference (shared/reference/turek_hron.yaml, later_refined_reference).
@@ -51,6 +56,9 @@ def main(dirs):
     footer = []
     for d in dirs:
         s = read_summary(f"{d}/summary.yaml")
+        reanalysed = os.path.exists(f"{d}/statistics.yaml")
+        if reanalysed:
+            s.update(read_summary(f"{d}/statistics.yaml"))
         name = d.rstrip("/").split("/")[-1]
         fsi3 = s.get("scene") == "turek-hron-fsi3"
         for k in KEYS:
@@ -73,7 +81,8 @@ def main(dirs):
                       f"solid {int(s.get('solid_nodes', 0))} nodes on {int(s.get('solid_ranks', 0))}, "
                       f"dt = {s.get('dt', 0):.3g} s, {int(s.get('steps', 0))} steps to t = "
                       f"{s.get('end_time', 0):.3g} s, wall {s.get('wall_time_s', 0) / 60:.1f} min; "
-                      f"`{s.get('command', '')}`")
+                      f"`{s.get('command', '')}`"
+                      + ("; statistics by `build/bin/fsi-statistics RUN_DIR`" if reanalysed else ""))
     print()
     print("\n".join(footer))
 
