@@ -85,10 +85,12 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
                          const CriticalStep& critical, const CoupledSolidLoop& loop,
                          const common::Timers& timers, double relaxation,
                          std::int64_t coupling_points) {
-  double step = 0.0, coupling = 0.0, output = 0.0;
+  double step = 0.0, coupling = 0.0, points = 0.0, output = 0.0;
   for (const auto& row : timers.rows(comm)) {
     if (row.path == "solid step")
       step = row.total_s;
+    if (row.path == "coupling points")
+      points = row.total_s;
     if (row.path == "coupling send" || row.path == "coupling receive")
       coupling += row.total_s;
     if (row.path == "output")
@@ -97,7 +99,8 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
   common::SummaryWriter s;
   s.set("solid_steps", loop.steps());
   s.set("solid_step_s", step);
-  s.set("solid_coupling_s", coupling);
+  s.set("solid_coupling_s", coupling);       // the exchange: sending, and waiting for the fluid
+  s.set("solid_coupling_points_s", points);  // mapping to and from the coupling points
   s.set("solid_output_s", output);
   s.set("solid_wall_time_s", common::global_max(comm, timers.wall_s()));
   s.set("solid_critical_step", critical.dt);
@@ -152,8 +155,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   // The coupler's "nodes" are the solid's coupling points (coupling_points.hpp): its nodes, or
   // the quadrature points of its cells; the fluid does not know which. Built on every rank, so
   // that a bad quadrature_degree stops them all before the first collective call.
-  CouplingPoints points(model, parse_coupling_point_kind(c.coupled.points, "coupling.points"),
-                        c.coupled.quadrature_degree);
+  CouplingPoints points(model, c.coupled.points, c.coupled.quadrature_degree);
   if (points.kind() == CouplingPointKind::quadrature) {
     common::log::info("coupling at ", points.num_points(), " quadrature points (",
                       points.points_per_cell(), " per cell, degree ", c.coupled.quadrature_degree,

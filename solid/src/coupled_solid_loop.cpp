@@ -162,21 +162,24 @@ void CoupledSolidLoop::write_checkpoint() {
 }
 
 void CoupledSolidLoop::step() {
-  {
-    // Algorithm 1, line 13 of the previous step: x^n and f^n = f_el(d^n) + g^n to the fluid, at
-    // the coupling points (the nodes themselves, or the cells' quadrature points).
-    common::ScopedTimer t(timers_, "coupling send");
-    if (root_) {
-      const auto f = solid_->forces();
-      for (std::size_t i = 0; i < sent_.size(); ++i) {
-        sent_[i] = f[i] + (extra_ ? extra_->force()[i] : 0.0);
-      }
-      points_->positions(solid_->positions(), point_positions_);
-      points_->point_forces(sent_, point_forces_);
-      coupling_.send(point_positions_, point_forces_, agreed_);
-    } else {
-      coupling_.send({}, {}, agreed_);
+  if (root_) {
+    // Algorithm 1, line 13 of the previous step: x^n and f^n = f_el(d^n) + g^n, mapped to the
+    // coupling points (the nodes themselves, or the cells' quadrature points: the transpose of
+    // the L2 projection there, coupling_points.hpp). Solid work, timed apart from the exchange.
+    common::ScopedTimer t(timers_, "coupling points");
+    const auto f = solid_->forces();
+    for (std::size_t i = 0; i < sent_.size(); ++i) {
+      sent_[i] = f[i] + (extra_ ? extra_->force()[i] : 0.0);
     }
+    points_->positions(solid_->positions(), point_positions_);
+    points_->point_forces(sent_, point_forces_);
+  }
+  {
+    common::ScopedTimer t(timers_, "coupling send");
+    if (root_)
+      coupling_.send(point_positions_, point_forces_, agreed_);
+    else
+      coupling_.send({}, {}, agreed_);
   }
   {
     // Algorithm 1, line 10: u~^{n+1} = J u^{n+1} at the coupling points.
@@ -188,7 +191,7 @@ void CoupledSolidLoop::step() {
   if (agreed_.checkpoint)
     write_checkpoint();
   if (root_) {
-    common::ScopedTimer t(timers_, "coupling receive");
+    common::ScopedTimer t(timers_, "coupling points");
     points_->nodal_velocity(incoming_, velocity_);  // the nodes' u~^{n+1}
   }
   check_velocity();

@@ -95,15 +95,17 @@ std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::
                         "dilatational wave speed, beyond which strains would exceed 1)")
                     .non_negative()
                     .or_default(0.0);
-  s.points = b.get<std::string>("points")
-                 .doc(
-                     "where the solid meets the fluid: nodes (the seed's eqs. 49-52: velocity "
-                     "interpolated at the nodes, nodal forces spread from them) or quadrature "
-                     "(Griffith & Luo's immersed FE coupling: velocity at the cells' quadrature "
-                     "points, L2-projected onto the nodes; forces spread from the same points by "
-                     "the transpose)")
-                 .one_of({"nodes", "quadrature"})
-                 .or_default(s.points);
+  const std::string points =
+      b.get<std::string>("points")
+          .doc(
+              "where the solid meets the fluid: nodes (the seed's eqs. 49-52: velocity "
+              "interpolated at the nodes, nodal forces spread from them) or quadrature "
+              "(Griffith & Luo's immersed FE coupling: velocity at the cells' quadrature "
+              "points, L2-projected onto the nodes; forces spread from the same points by "
+              "the transpose)")
+          .one_of({"nodes", "quadrature"})
+          .or_default(coupling_point_kind_name(s.points));
+  s.points = parse_coupling_point_kind(points, "coupling.points");
   s.quadrature_degree = b.get<int>("quadrature_degree")
                             .doc(
                                 "points: quadrature: degree of the cell rule whose points couple "

@@ -38,19 +38,6 @@ void tabulate(const common::Mesh& mesh, const common::QuadratureRule& rule, doub
 
 }  // namespace
 
-const char* coupling_point_kind_name(CouplingPointKind kind) {
-  return kind == CouplingPointKind::nodes ? "nodes" : "quadrature";
-}
-
-CouplingPointKind parse_coupling_point_kind(const std::string& name, const std::string& where) {
-  for (const CouplingPointKind kind : {CouplingPointKind::nodes, CouplingPointKind::quadrature}) {
-    if (name == coupling_point_kind_name(kind))
-      return kind;
-  }
-  FSI_FAIL(where << ": unknown coupling points '" << name
-                 << "' (expected one of: nodes, quadrature)");
-}
-
 CouplingPoints::CouplingPoints(const SolidModel& model, CouplingPointKind kind,
                                int quadrature_degree)
     : kind_(kind),

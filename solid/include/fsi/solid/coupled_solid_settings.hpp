@@ -23,6 +23,7 @@
 
 #include "fsi/common/config_block.hpp"
 #include "fsi/coupler/settings.hpp"
+#include "fsi/solid/coupling_point_kind.hpp"
 
 namespace fsi::solid {
 
@@ -33,9 +34,9 @@ struct CoupledSolidSettings {
   double safety = 0.5;         ///< on the critical step
   bool check_time_step = true;
   bool extra_inertia = true;
-  double max_speed = 0.0;        ///< 0: no bound (non-finite velocities still stop the run)
-  std::string points = "nodes";  ///< where the solid meets the fluid (coupling_points.hpp)
-  int quadrature_degree = 4;     ///< of the cell rule whose points couple (points: quadrature)
+  double max_speed = 0.0;  ///< 0: no bound (non-finite velocities still stop the run)
+  CouplingPointKind points = CouplingPointKind::nodes;  ///< where it meets the fluid
+  int quadrature_degree = 4;  ///< of the cell rule whose points couple (points: quadrature)
 };
 
 /// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that

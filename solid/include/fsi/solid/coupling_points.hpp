@@ -27,17 +27,11 @@
 #include <string>
 #include <vector>
 
+#include "fsi/solid/coupling_point_kind.hpp"
 #include "fsi/solid/linear_solver.hpp"
 #include "fsi/solid/solid_model.hpp"
 
 namespace fsi::solid {
-
-enum class CouplingPointKind { nodes, quadrature };
-
-/// "nodes" / "quadrature".
-const char* coupling_point_kind_name(CouplingPointKind kind);
-/// Parse a name as above; throws fsi::common::Error naming `where` and the valid names.
-CouplingPointKind parse_coupling_point_kind(const std::string& name, const std::string& where);
 
 /// @brief The map between the solid's nodal arrays and the arrays at its coupling points.
 class CouplingPoints {
