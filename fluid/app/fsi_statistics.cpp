@@ -1,9 +1,11 @@
 // fsi-statistics RUN_DIR [--set coupling.KEY=VALUE]...
-// Re-analyse a finished coupled run: the periodic statistics of its qoi.csv (tip displacement,
+// Re-analyse a coupled run: the periodic statistics of its qoi.csv (tip displacement,
 // drag, lift; coupled_run_statistics.hpp) under the settings of its fluid.config.resolved.yaml,
 // changed by --set (e.g. coupling.force_harmonics=0 for the raw forces, or
 // coupling.periodic_tolerance=0.05). Prints the table and writes RUN_DIR/statistics.yaml; the
-// run's summary.yaml is left as the run wrote it. One process, no mesh: seconds on a long run.
+// run's summary.yaml is left as the run wrote it. A run still going, or stopped, has no qoi.csv
+// yet: its fluid-qoi.csv and solid-qoi.csv are joined as the run's end would. One process, no mesh:
+// seconds on a long run.
 #include <mpi.h>
 
 #include <filesystem>
@@ -47,7 +49,10 @@ int run(const std::vector<std::string>& args) {
   const auto doc = fsi::common::config::Document::from_file(config, overrides);
   const auto settings = fsi::fluid::read_coupled_fluid_settings(doc.root("fluid"));
   FSI_CHECK(settings.has_value(), config.string() << " has no 'coupling' block: not a coupled run");
-  const fsi::fluid::QoiTable series = fsi::fluid::read_qoi_table(dir / "qoi.csv");
+  // qoi.csv once the run has ended; the two programs' series of a run still going or stopped.
+  const fsi::fluid::QoiTable series = std::filesystem::exists(dir / "qoi.csv")
+                                          ? fsi::fluid::read_qoi_table(dir / "qoi.csv")
+                                          : fsi::fluid::join_coupled_series(dir);
   fsi::common::SummaryWriter summary;
   const auto statistics = fsi::fluid::summarise_run_statistics(series, *settings, summary);
   summary.set("periodic", statistics.all_periodic);

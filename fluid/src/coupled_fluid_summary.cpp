@@ -16,54 +16,6 @@
 namespace fsi::fluid {
 namespace {
 
-/// Append a column to a table being built.
-void add_column(QoiTable& table, std::string name, std::vector<double> values) {
-  table.names.push_back(std::move(name));
-  table.columns.push_back(std::move(values));
-}
-
-/// Drag and lift on the whole body = rigid part (fluid) + flag (solid), on the fluid's times.
-QoiTable join_series(const std::filesystem::path& dir) {
-  const QoiTable fluid = read_qoi_table(dir / kFluidSeriesFile);
-  QoiTable out;
-  out.file = dir / "qoi.csv";
-  const std::vector<double>& t = fluid.column("time");
-  add_column(out, "time", t);
-  std::vector<double> drag = fluid.column("body_drag"), lift = fluid.column("body_lift");
-  const auto solid_file = dir / kSolidSeriesFile;
-  if (std::filesystem::exists(solid_file)) {
-    const QoiTable solid = read_qoi_table(solid_file);
-    FSI_CHECK(solid.rows() >= 2, solid_file.string() << ": fewer than two rows");
-    const std::vector<double>& ts = solid.column("time");
-    // The tip columns exist only when the solid names a point (solid.yaml `points:`); a scene
-    // without one still gets its forces.
-    if (solid.has("tip_x") && solid.has("tip_y")) {
-      add_column(out, "tip_x", resample(ts, solid.column("tip_x"), t));
-      add_column(out, "tip_y", resample(ts, solid.column("tip_y"), t));
-    }
-    const auto flag_drag = resample(ts, solid.column("flag_drag"), t);
-    const auto flag_lift = resample(ts, solid.column("flag_lift"), t);
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      drag[i] += flag_drag[i];
-      lift[i] += flag_lift[i];
-    }
-    add_column(out, "drag", drag);
-    add_column(out, "lift", lift);
-    add_column(out, "flag_drag", flag_drag);
-    add_column(out, "flag_lift", flag_lift);
-  } else {
-    common::log::warning(
-        "no ", solid_file.string(),
-        ": the solid wrote its series elsewhere (give both programs the same --output);"
-        " drag and lift below are the rigid part's only, no tip displacement");
-    add_column(out, "drag", drag);
-    add_column(out, "lift", lift);
-  }
-  add_column(out, "body_drag", fluid.column("body_drag"));
-  add_column(out, "body_lift", fluid.column("body_lift"));
-  return out;
-}
-
 void write_joined(const std::filesystem::path& file, const QoiTable& s) {
   common::QoiWriter writer(MPI_COMM_SELF, file, s.names);
   std::vector<double> row(s.names.size());
@@ -95,7 +47,7 @@ void merge_solid_summary(const std::filesystem::path& file, common::SummaryWrite
 
 void write_summary_on_rank0(const CoupledRunFacts& f) {
   const CoupledFluidSettings& settings = *f.settings;
-  const QoiTable series = join_series(f.run_dir);
+  const QoiTable series = join_coupled_series(f.run_dir);
   write_joined(f.run_dir / "qoi.csv", series);
 
   common::SummaryWriter summary;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fsi/fluid/coupled_fluid_settings.hpp"
+#include "fsi/fluid/coupled_run_statistics.hpp"  // the run directory's file names
 
 namespace fsi::fluid {
 
@@ -29,11 +30,6 @@ struct CoupledRunFacts {
   std::vector<std::pair<std::string, double>> timings;  ///< summary key (s) -> seconds
   const CoupledFluidSettings* settings = nullptr;
 };
-
-/// @brief File names inside the run directory (shared by the two programs).
-inline constexpr const char* kFluidSeriesFile = "fluid-qoi.csv";
-inline constexpr const char* kSolidSeriesFile = "solid-qoi.csv";
-inline constexpr const char* kSolidSummaryFile = "solid-summary.yaml";
 
 /// @brief Rank 0 joins fluid-qoi.csv with solid-qoi.csv into qoi.csv, computes the statistics,
 /// writes summary.yaml and logs the table; every rank then agrees on the outcome (a failure

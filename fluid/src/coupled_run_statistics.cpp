@@ -8,11 +8,18 @@
 #include <utility>
 #include <vector>
 
+#include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
 #include "fsi/fluid/coupled_statistics.hpp"
 
 namespace fsi::fluid {
 namespace {
+
+/// Append a column to a table being built.
+void add_column(QoiTable& table, std::string name, std::vector<double> values) {
+  table.names.push_back(std::move(name));
+  table.columns.push_back(std::move(values));
+}
 
 /// Display unit of a summary key: mm for displacements, N for forces, Hz for frequencies.
 std::pair<double, const char*> display_unit(const std::string& key) {
@@ -85,6 +92,47 @@ PeriodicSignalStatistics force_statistics(const std::string& signal, const std::
 }
 
 }  // namespace
+
+QoiTable join_coupled_series(const std::filesystem::path& dir) {
+  const QoiTable fluid = read_qoi_table(dir / kFluidSeriesFile);
+  QoiTable out;
+  out.file = dir / "qoi.csv";
+  const std::vector<double>& t = fluid.column("time");
+  add_column(out, "time", t);
+  std::vector<double> drag = fluid.column("body_drag"), lift = fluid.column("body_lift");
+  const auto solid_file = dir / kSolidSeriesFile;
+  if (std::filesystem::exists(solid_file)) {
+    const QoiTable solid = read_qoi_table(solid_file);
+    FSI_CHECK(solid.rows() >= 2, solid_file.string() << ": fewer than two rows");
+    const std::vector<double>& ts = solid.column("time");
+    // The tip columns exist only when the solid names a point (solid.yaml `points:`); a scene
+    // without one still gets its forces.
+    if (solid.has("tip_x") && solid.has("tip_y")) {
+      add_column(out, "tip_x", resample(ts, solid.column("tip_x"), t));
+      add_column(out, "tip_y", resample(ts, solid.column("tip_y"), t));
+    }
+    const auto flag_drag = resample(ts, solid.column("flag_drag"), t);
+    const auto flag_lift = resample(ts, solid.column("flag_lift"), t);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      drag[i] += flag_drag[i];
+      lift[i] += flag_lift[i];
+    }
+    add_column(out, "drag", drag);
+    add_column(out, "lift", lift);
+    add_column(out, "flag_drag", flag_drag);
+    add_column(out, "flag_lift", flag_lift);
+  } else {
+    common::log::warning(
+        "no ", solid_file.string(),
+        ": the solid wrote its series elsewhere (give both programs the same --output);"
+        " drag and lift below are the rigid part's only, no tip displacement");
+    add_column(out, "drag", drag);
+    add_column(out, "lift", lift);
+  }
+  add_column(out, "body_drag", fluid.column("body_drag"));
+  add_column(out, "body_lift", fluid.column("body_lift"));
+  return out;
+}
 
 RunStatistics summarise_run_statistics(const QoiTable& series, const CoupledFluidSettings& settings,
                                        common::SummaryWriter& summary) {

@@ -327,21 +327,38 @@ TEST(Fsirun, RefusesAnUnknownSceneListingTheKnownOnes) {
 /// fluid config (its coupling block) and qoi.csv. The tip: 34.38 mm at 5.3 Hz (FSI3's uy); the
 /// lift: 2.22 + 149.78 sin at the tip's frequency plus a 45 N tone at 110.7 Hz, the kind of
 /// content the immersed coupling adds to forces (fluid/coupled_statistics.hpp).
-fs::path synthetic_run_directory(const std::string& name) {
+fs::path synthetic_run_directory(const std::string& name, bool ended = true) {
   const fs::path dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "fluid.config.resolved.yaml")
       << "coupling:\n  reference: {lift_amplitude: 149.78, tip_y_amplitude: 34.38e-3}\n";
-  std::ofstream csv(dir / "qoi.csv");
-  csv << "time,tip_x,tip_y,drag,lift\n";
+  // An ended run has qoi.csv; one still going or stopped has only the two programs' series,
+  // which carry the body's force in two parts: here the cylinder 30 %, the flag 70 %.
+  std::ofstream joined, fluid, solid;
+  if (ended) {
+    joined.open(dir / "qoi.csv");
+    joined << "time,tip_x,tip_y,drag,lift\n";
+  } else {
+    fluid.open(dir / "fluid-qoi.csv");
+    fluid << "time,body_drag,body_lift\n";
+    solid.open(dir / "solid-qoi.csv");
+    solid << "time,tip_x,tip_y,flag_drag,flag_lift\n";
+  }
   const double pi = 3.14159265358979323846, f = 5.3;
   for (int i = 0; i <= 6000; ++i) {
     const double t = 3e-4 * i;
-    csv << t << "," << -2.69e-3 + 2.53e-3 * std::cos(4 * pi * f * t) << ","
-        << 34.38e-3 * std::sin(2 * pi * f * t) << "," << 457.3 + 22.66 * std::sin(4 * pi * f * t)
-        << "," << 2.22 + 149.78 * std::sin(2 * pi * f * t + 0.7) + 45 * std::sin(2 * pi * 110.7 * t)
-        << "\n";
+    const double tip_x = -2.69e-3 + 2.53e-3 * std::cos(4 * pi * f * t);
+    const double tip_y = 34.38e-3 * std::sin(2 * pi * f * t);
+    const double drag = 457.3 + 22.66 * std::sin(4 * pi * f * t);
+    const double lift =
+        2.22 + 149.78 * std::sin(2 * pi * f * t + 0.7) + 45 * std::sin(2 * pi * 110.7 * t);
+    if (ended) {
+      joined << t << "," << tip_x << "," << tip_y << "," << drag << "," << lift << "\n";
+    } else {
+      fluid << t << "," << 0.3 * drag << "," << 0.3 * lift << "\n";
+      solid << t << "," << tip_x << "," << tip_y << "," << 0.7 * drag << "," << 0.7 * lift << "\n";
+    }
   }
   return dir;
 }
@@ -365,7 +382,7 @@ double summary_value(const fs::path& file, const std::string& key) {
 }
 
 TEST(FsiStatistics, ReanalysesARunDirectoryWithOtherSettings) {
-  const fs::path dir = synthetic_run_directory("statistics_synthetic");
+  const fs::path dir = synthetic_run_directory("statistics_ended");
   const ProgramRun filtered = fsi_statistics(dir);
   ASSERT_EQ(filtered.status, 0) << filtered.output;
   EXPECT_NE(filtered.output.find("lift_amplitude"), std::string::npos) << filtered.output;
@@ -381,6 +398,16 @@ TEST(FsiStatistics, ReanalysesARunDirectoryWithOtherSettings) {
   const ProgramRun raw = fsi_statistics(dir, "--set coupling.force_harmonics=0");
   ASSERT_EQ(raw.status, 0) << raw.output;
   EXPECT_GT(std::abs(summary_value(dir / "statistics.yaml", "lift_amplitude") - 149.78), 10.0);
+}
+
+TEST(FsiStatistics, AnalysesARunStillGoingFromItsTwoSeries) {
+  const fs::path dir = synthetic_run_directory("statistics_running", false);
+  const ProgramRun run = fsi_statistics(dir);
+  ASSERT_EQ(run.status, 0) << run.output;
+  // The cylinder's and the flag's parts add up to the body's lift, as at the end of a run.
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_amplitude"), 149.78, 1.5);
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "drag_mean"), 457.3, 0.5);
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "tip_y_amplitude_error"), 0.0, 1e-3);
 }
 
 TEST(FsiStatistics, RefusesWhatIsNotACoupledRunDirectory) {
