@@ -35,7 +35,9 @@ h10-s0.8-rk4 0.01 0.005 0.8 rk4
 h10-s0.8-heun 0.01 0.005 0.8 heun
 h10-s0.4-ssp_rk3 0.01 0.005 0.4 ssp_rk3
 h5-solid5-s0.8-ssp_rk3 0.005 0.005 0.8 ssp_rk3
-h5-q7.5-s0.8-heun 0.005 0.0075 0.8 heun quadrature"
+h5-q7.5-s0.8-heun 0.005 0.0075 0.8 heun quadrature
+h7.5-q11.25-s0.8-heun 0.0075 0.01125 0.8 heun quadrature
+h10-q15-s0.8-heun 0.01 0.015 0.8 heun quadrature"
 runs=${FSI_SWEEP:-$default_runs}
 
 value() { awk -v k="$1:" '$1 == k { gsub(/"/, "", $2); print $2 }' "$2"; }
