@@ -1,15 +1,20 @@
-// fsi-statistics RUN_DIR [--set coupling.KEY=VALUE]...
-// Re-analyse a coupled run: the periodic statistics of its qoi.csv (tip displacement,
-// drag, lift; coupled_run_statistics.hpp) under the settings of its fluid.config.resolved.yaml,
+// fsi-statistics RUN_DIR... [--set coupling.KEY=VALUE]...
+// Re-analyse a coupled run: the periodic statistics of its series (tip displacement, drag, lift;
+// coupled_run_statistics.hpp) under the coupling settings of its fluid.config.resolved.yaml,
 // changed by --set (e.g. coupling.force_harmonics=0 for the raw forces, or
-// coupling.periodic_tolerance=0.05). Prints the table and writes RUN_DIR/statistics.yaml; the
-// run's summary.yaml is left as the run wrote it. A run still going, or stopped, has no qoi.csv
-// yet: its fluid-qoi.csv and solid-qoi.csv are joined as the run's end would. One process, no mesh:
-// seconds on a long run.
+// coupling.periodic_tolerance=0.05). Prints the table and writes statistics.yaml into the last
+// RUN_DIR, with the settings it used; the runs' summary.yaml files are left as they were.
+//
+// A run still going, or stopped, has no qoi.csv yet: its fluid-qoi.csv and solid-qoi.csv are
+// joined as the run's end would. Several RUN_DIRs are the parts of one run resumed from
+// checkpoints (docs/operations.md), in time order: each part's rows before the next part's first
+// time are kept, so the periods that span a restart count. One process, no mesh: seconds.
 #include <mpi.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,37 +28,104 @@
 
 namespace {
 
+namespace fs = std::filesystem;
+using fsi::fluid::QoiTable;
+
 constexpr const char* kUsage =
-    "usage: fsi-statistics RUN_DIR [--set coupling.KEY=VALUE]...\n"
-    "  the periodic statistics of a coupled run directory's qoi.csv, with the coupling settings\n"
+    "usage: fsi-statistics RUN_DIR... [--set coupling.KEY=VALUE]...\n"
+    "  the periodic statistics of a coupled run directory's series, with the coupling settings\n"
     "  of its fluid.config.resolved.yaml changed by --set (e.g. --set\n"
-    "  coupling.force_harmonics=0); prints them and writes RUN_DIR/statistics.yaml\n";
+    "  coupling.force_harmonics=0); several RUN_DIRs: the parts of one resumed run, in time\n"
+    "  order. Prints them and writes statistics.yaml into the last RUN_DIR.\n";
+
+/// The `coupling:` block of a resolved config (top-level keys start in column 0), as a document
+/// of its own: the settings' reader can then refuse unknown keys (a mistyped --set) with
+/// finish() without reading the rest of the config.
+std::string coupling_block_text(const fs::path& config) {
+  std::ifstream in(config);
+  FSI_CHECK(in, config.string() << ": cannot be read");
+  std::ostringstream out;
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#' && line[0] != '-')
+      inside = line.rfind("coupling:", 0) == 0;
+    if (inside)
+      out << line << "\n";
+  }
+  FSI_CHECK(!out.str().empty(), config.string()
+                                    << " has no top-level 'coupling' block: not a coupled run");
+  return out.str();
+}
+
+/// One part's series: qoi.csv once the run has ended, else the two programs' series joined.
+QoiTable part_series(const fs::path& dir) {
+  return fs::exists(dir / "qoi.csv") ? fsi::fluid::read_qoi_table(dir / "qoi.csv")
+                                     : fsi::fluid::join_coupled_series(dir);
+}
+
+/// `earlier` followed by `later`: earlier's rows before later's first time, then all of later's.
+QoiTable append_part(const QoiTable& earlier, const QoiTable& later) {
+  FSI_CHECK(earlier.names == later.names, later.file.string()
+                                              << ": its columns differ from those of "
+                                              << earlier.file.string() << " (not one run)");
+  if (later.rows() == 0)
+    return earlier;
+  const double start = later.column("time").front();
+  const std::vector<double>& t = earlier.column("time");
+  std::size_t keep = 0;
+  while (keep < t.size() && t[keep] < start) ++keep;
+  QoiTable out = later;
+  for (std::size_t j = 0; j < out.columns.size(); ++j) {
+    std::vector<double> column(earlier.columns[j].begin(), earlier.columns[j].begin() + keep);
+    column.insert(column.end(), later.columns[j].begin(), later.columns[j].end());
+    out.columns[j] = std::move(column);
+  }
+  return out;
+}
 
 int run(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+  if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
     std::cout << kUsage;
-    return args.empty() ? 2 : 0;
+    return 0;
   }
-  const std::filesystem::path dir = args[0];
+  std::vector<fs::path> parts;
   std::vector<std::string> overrides;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    FSI_CHECK(args[i] == "--set" && i + 1 < args.size(), "unexpected argument '" << args[i] << "'\n"
-                                                                                 << kUsage);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != "--set") {
+      FSI_CHECK(args[i].rfind("--", 0) != 0, "unexpected option '" << args[i] << "'\n" << kUsage);
+      parts.emplace_back(args[i]);
+      continue;
+    }
+    FSI_CHECK(i + 1 < args.size(), "--set needs coupling.KEY=VALUE\n" << kUsage);
     FSI_CHECK(args[i + 1].rfind("coupling.", 0) == 0,
               "--set " << args[i + 1] << ": only coupling.* keys change the statistics");
     overrides.push_back(args[++i]);
   }
-  const auto config = dir / "fluid.config.resolved.yaml";
-  FSI_CHECK(std::filesystem::exists(config),
+  FSI_CHECK(!parts.empty(), "no run directory given\n" << kUsage);
+  const fs::path dir = parts.back();
+  const fs::path config = dir / "fluid.config.resolved.yaml";
+  FSI_CHECK(fs::exists(config),
             config.string() << " not found: RUN_DIR must be the run directory of a coupled run");
-  const auto doc = fsi::common::config::Document::from_file(config, overrides);
-  const auto settings = fsi::fluid::read_coupled_fluid_settings(doc.root("fluid"));
-  FSI_CHECK(settings.has_value(), config.string() << " has no 'coupling' block: not a coupled run");
-  // qoi.csv once the run has ended; the two programs' series of a run still going or stopped.
-  const fsi::fluid::QoiTable series = std::filesystem::exists(dir / "qoi.csv")
-                                          ? fsi::fluid::read_qoi_table(dir / "qoi.csv")
-                                          : fsi::fluid::join_coupled_series(dir);
+  const auto doc = fsi::common::config::Document::from_string(coupling_block_text(config),
+                                                              config.string(), overrides);
+  const fsi::common::config::Block root = doc.root("fluid");
+  const auto settings = fsi::fluid::read_coupled_fluid_settings(root);
+  root.finish();  // a mistyped --set key is refused, not ignored
+  FSI_CHECK(settings.has_value(), config.string() << " has no 'coupling' block");
+
+  QoiTable series = part_series(parts.front());
+  for (std::size_t p = 1; p < parts.size(); ++p)
+    series = append_part(series, part_series(parts[p]));
+
   fsi::common::SummaryWriter summary;
+  // What these statistics were taken with, so that a table built from the file can say so.
+  summary.set("force_harmonics", settings->force_harmonics);
+  summary.set("periodic_tolerance", settings->periodic_tolerance);
+  std::string sets;
+  for (const auto& o : overrides) sets += (sets.empty() ? "" : " ") + o;
+  summary.set("overrides", sets);
+  summary.set("parts", static_cast<int>(parts.size()));
   const auto statistics = fsi::fluid::summarise_run_statistics(series, *settings, summary);
   summary.set("periodic", statistics.all_periodic);
   summary.write(MPI_COMM_SELF, dir / "statistics.yaml");
@@ -72,6 +144,9 @@ int main(int argc, char** argv) {
   } catch (const fsi::common::Error& e) {
     fsi::common::write_stderr_line("fsi-statistics", std::string("error: ") + e.what());
     code = 1;
+  } catch (const std::exception& e) {
+    fsi::common::write_stderr_line("fsi-statistics", std::string("internal error: ") + e.what());
+    code = 3;
   }
   MPI_Finalize();
   return code;

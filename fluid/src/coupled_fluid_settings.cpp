@@ -130,7 +130,9 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
   s.periodic_tolerance = b.get<double>("periodic_tolerance")
                              .doc(
                                  "the state is periodic when the last two periods' amplitudes "
-                                 "agree with the two before within this fraction")
+                                 "agree with the two before within this fraction (drag and lift "
+                                 "with force_harmonics > 0: when their amplitude over the tip's "
+                                 "last two periods agrees with that over the two before)")
                              .positive()
                              .less_than(1.0)
                              .or_default(s.periodic_tolerance);

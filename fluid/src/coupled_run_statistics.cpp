@@ -96,15 +96,29 @@ PeriodicSignalStatistics force_statistics(const std::string& signal, const std::
 QoiTable join_coupled_series(const std::filesystem::path& dir) {
   const QoiTable fluid = read_qoi_table(dir / kFluidSeriesFile);
   QoiTable out;
-  out.file = dir / "qoi.csv";
-  const std::vector<double>& t = fluid.column("time");
-  add_column(out, "time", t);
+  out.file = dir / kFluidSeriesFile;  // errors about the joined table name the fluid's series
+  std::vector<double> t = fluid.column("time");
   std::vector<double> drag = fluid.column("body_drag"), lift = fluid.column("body_lift");
+  std::vector<double> body_drag = drag, body_lift = lift;
   const auto solid_file = dir / kSolidSeriesFile;
-  if (std::filesystem::exists(solid_file)) {
+  if (!std::filesystem::exists(solid_file)) {
+    common::log::warning(
+        "no ", solid_file.string(),
+        ": the solid wrote its series elsewhere (give both programs the same --output);"
+        " drag and lift below are the rigid part's only, no tip displacement");
+    add_column(out, "time", t);
+    add_column(out, "drag", drag);
+    add_column(out, "lift", lift);
+  } else {
     const QoiTable solid = read_qoi_table(solid_file);
     FSI_CHECK(solid.rows() >= 2, solid_file.string() << ": fewer than two rows");
     const std::vector<double>& ts = solid.column("time");
+    // A run still going may have written the fluid's row of a step before the solid's: keep the
+    // fluid's times the solid's series covers, instead of holding the solid's last value.
+    std::size_t rows = 0;
+    while (rows < t.size() && t[rows] <= ts.back() + 1e-12 * std::abs(ts.back())) ++rows;
+    for (auto* column : {&t, &drag, &lift, &body_drag, &body_lift}) column->resize(rows);
+    add_column(out, "time", t);
     // The tip columns exist only when the solid names a point (solid.yaml `points:`); a scene
     // without one still gets its forces.
     if (solid.has("tip_x") && solid.has("tip_y")) {
@@ -121,16 +135,9 @@ QoiTable join_coupled_series(const std::filesystem::path& dir) {
     add_column(out, "lift", lift);
     add_column(out, "flag_drag", flag_drag);
     add_column(out, "flag_lift", flag_lift);
-  } else {
-    common::log::warning(
-        "no ", solid_file.string(),
-        ": the solid wrote its series elsewhere (give both programs the same --output);"
-        " drag and lift below are the rigid part's only, no tip displacement");
-    add_column(out, "drag", drag);
-    add_column(out, "lift", lift);
   }
-  add_column(out, "body_drag", fluid.column("body_drag"));
-  add_column(out, "body_lift", fluid.column("body_lift"));
+  add_column(out, "body_drag", body_drag);
+  add_column(out, "body_lift", body_lift);
   return out;
 }
 

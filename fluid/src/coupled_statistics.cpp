@@ -266,16 +266,24 @@ PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
   out.window_start = base_crossings[last - window];
   out.window_end = base_crossings[last];
 
-  auto analyse = [&](double a, double b) {
-    const Samples s = clip(t, y, a, b);
-    const HarmonicFit fit = fit_harmonics(s, settings.window_periods, settings.harmonics);
-    return std::pair{
-        fit,
-        reconstructed_range(fit, a, b, settings.samples_per_period * settings.window_periods + 1)};
+  // Max and min on an even grid fine enough for the highest harmonic kept (40 points per period).
+  const int points_per_period = std::max(settings.samples_per_period, 40 * settings.harmonics);
+  struct Analysis {
+    Samples samples;
+    HarmonicFit fit;
+    Range range;
   };
-  const auto [fit, range] = analyse(out.window_start, out.window_end);
-  out.mean = 0.5 * (range.max + range.min);
-  out.amplitude = 0.5 * (range.max - range.min);
+  auto analyse = [&](double a, double b) {
+    Analysis r;
+    r.samples = clip(t, y, a, b);
+    r.fit = fit_harmonics(r.samples, settings.window_periods, settings.harmonics);
+    r.range = reconstructed_range(r.fit, a, b, points_per_period * settings.window_periods + 1);
+    return r;
+  };
+  const Analysis last_window = analyse(out.window_start, out.window_end);
+  const HarmonicFit& fit = last_window.fit;
+  out.mean = 0.5 * (last_window.range.max + last_window.range.min);
+  out.amplitude = 0.5 * (last_window.range.max - last_window.range.min);
   std::size_t strongest = 1;
   for (std::size_t k = 1; k <= fit.cosine.size(); ++k) {
     if (std::hypot(fit.cosine[k - 1], fit.sine[k - 1]) >
@@ -284,7 +292,7 @@ PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
   }
   out.frequency = static_cast<double>(strongest) * settings.window_periods /
                   (out.window_end - out.window_start);
-  const Samples s = clip(t, y, out.window_start, out.window_end);
+  const Samples& s = last_window.samples;
   double square = 0.0;
   for (std::size_t i = 0; i + 1 < s.t.size(); ++i) {
     const double r0 = s.y[i] - fit(s.t[i]), r1 = s.y[i + 1] - fit(s.t[i + 1]);
@@ -303,8 +311,8 @@ PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
     out.reason = os.str();
     return out;
   }
-  const auto [earlier_fit, earlier] =
-      analyse(base_crossings[last - 2 * window], base_crossings[last - window]);
+  const Range earlier =
+      analyse(base_crossings[last - 2 * window], base_crossings[last - window]).range;
   out.amplitude_change = relative_change(out.amplitude, 0.5 * (earlier.max - earlier.min));
   out.periodic = out.amplitude_change <= settings.tolerance;
   if (!out.periodic) {

@@ -89,8 +89,8 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
   for (const auto& row : timers.rows(comm)) {
     if (row.path == "solid step")
       step = row.total_s;
-    if (row.path == "coupling points")
-      points = row.total_s;
+    if (row.path == "coupling points out" || row.path == "coupling points in")
+      points += row.total_s;
     if (row.path == "coupling send" || row.path == "coupling receive")
       coupling += row.total_s;
     if (row.path == "output")

@@ -166,7 +166,7 @@ void CoupledSolidLoop::step() {
     // Algorithm 1, line 13 of the previous step: x^n and f^n = f_el(d^n) + g^n, mapped to the
     // coupling points (the nodes themselves, or the cells' quadrature points: the transpose of
     // the L2 projection there, coupling_points.hpp). Solid work, timed apart from the exchange.
-    common::ScopedTimer t(timers_, "coupling points");
+    common::ScopedTimer t(timers_, "coupling points out");
     const auto f = solid_->forces();
     for (std::size_t i = 0; i < sent_.size(); ++i) {
       sent_[i] = f[i] + (extra_ ? extra_->force()[i] : 0.0);
@@ -191,7 +191,7 @@ void CoupledSolidLoop::step() {
   if (agreed_.checkpoint)
     write_checkpoint();
   if (root_) {
-    common::ScopedTimer t(timers_, "coupling points");
+    common::ScopedTimer t(timers_, "coupling points in");
     points_->nodal_velocity(incoming_, velocity_);  // the nodes' u~^{n+1}
   }
   check_velocity();

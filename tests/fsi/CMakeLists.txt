@@ -50,6 +50,7 @@ set(_fsi_program_cases
     "fsirun.unknown_scene|Fsirun.RefusesAnUnknownSceneListingTheKnownOnes|unit"
     "fsi_statistics.reanalyse|FsiStatistics.ReanalysesARunDirectoryWithOtherSettings|unit"
     "fsi_statistics.running|FsiStatistics.AnalysesARunStillGoingFromItsTwoSeries|unit"
+    "fsi_statistics.parts|FsiStatistics.JoinsThePartsOfAResumedRun|unit"
     "fsi_statistics.bad_input|FsiStatistics.RefusesWhatIsNotACoupledRunDirectory|unit,badinput")
 foreach(_case IN LISTS _fsi_program_cases)
   string(REPLACE "|" ";" _parts "${_case}")

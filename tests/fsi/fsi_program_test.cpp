@@ -327,7 +327,8 @@ TEST(Fsirun, RefusesAnUnknownSceneListingTheKnownOnes) {
 /// fluid config (its coupling block) and qoi.csv. The tip: 34.38 mm at 5.3 Hz (FSI3's uy); the
 /// lift: 2.22 + 149.78 sin at the tip's frequency plus a 45 N tone at 110.7 Hz, the kind of
 /// content the immersed coupling adds to forces (fluid/coupled_statistics.hpp).
-fs::path synthetic_run_directory(const std::string& name, bool ended = true) {
+fs::path synthetic_run_directory(const std::string& name, bool ended = true, int first_row = 0,
+                                 int last_row = 6000) {
   const fs::path dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -345,8 +346,9 @@ fs::path synthetic_run_directory(const std::string& name, bool ended = true) {
     solid.open(dir / "solid-qoi.csv");
     solid << "time,tip_x,tip_y,flag_drag,flag_lift\n";
   }
+  for (auto* out : {&joined, &fluid, &solid}) out->precision(17);  // the parts add up exactly
   const double pi = 3.14159265358979323846, f = 5.3;
-  for (int i = 0; i <= 6000; ++i) {
+  for (int i = first_row; i <= last_row; ++i) {
     const double t = 3e-4 * i;
     const double tip_x = -2.69e-3 + 2.53e-3 * std::cos(4 * pi * f * t);
     const double tip_y = 34.38e-3 * std::sin(2 * pi * f * t);
@@ -386,8 +388,9 @@ TEST(FsiStatistics, ReanalysesARunDirectoryWithOtherSettings) {
   const ProgramRun filtered = fsi_statistics(dir);
   ASSERT_EQ(filtered.status, 0) << filtered.output;
   EXPECT_NE(filtered.output.find("lift_amplitude"), std::string::npos) << filtered.output;
-  // The tone leaks ~0.7 N into the kept harmonics (tests/fsi/statistics_test.cpp): 1 %.
-  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_amplitude"), 149.78, 1.5);
+  // The tone leaks into the kept harmonics: statistics_test.cpp measures at most 2.8 N for two
+  // tones of 45 and 40 N; this one tone leaks less, 3 N is a bound.
+  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_amplitude"), 149.78, 3.0);
   EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_frequency"), 5.3, 0.01);
   EXPECT_NEAR(summary_value(dir / "statistics.yaml", "drag_frequency"), 10.6, 0.02);
   EXPECT_NEAR(summary_value(dir / "statistics.yaml", "tip_y_amplitude_error"), 0.0, 1e-3);
@@ -404,10 +407,39 @@ TEST(FsiStatistics, AnalysesARunStillGoingFromItsTwoSeries) {
   const fs::path dir = synthetic_run_directory("statistics_running", false);
   const ProgramRun run = fsi_statistics(dir);
   ASSERT_EQ(run.status, 0) << run.output;
-  // The cylinder's and the flag's parts add up to the body's lift, as at the end of a run.
-  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "lift_amplitude"), 149.78, 1.5);
-  EXPECT_NEAR(summary_value(dir / "statistics.yaml", "drag_mean"), 457.3, 0.5);
+  // The cylinder's and the flag's parts add up to the body's force, as at the end of a run: the
+  // same figures as the ended run's to rounding.
+  const fs::path ended = synthetic_run_directory("statistics_running_ended");
+  ASSERT_EQ(fsi_statistics(ended).status, 0);
+  for (const char* key : {"lift_amplitude", "drag_mean", "tip_y_amplitude"}) {
+    const double reference = summary_value(ended / "statistics.yaml", key);
+    EXPECT_NEAR(summary_value(dir / "statistics.yaml", key), reference, 1e-9 * std::abs(reference))
+        << key;
+  }
   EXPECT_NEAR(summary_value(dir / "statistics.yaml", "tip_y_amplitude_error"), 0.0, 1e-3);
+}
+
+TEST(FsiStatistics, JoinsThePartsOfAResumedRun) {
+  // A run stopped at row 4000 after a checkpoint at row 3400, resumed from it: the first part
+  // holds rows 0-4000, the second 3401-6000 (the rows after its restart step, docs/operations.md).
+  const fs::path first = synthetic_run_directory("statistics_part1", false, 0, 4000);
+  const fs::path second = synthetic_run_directory("statistics_part2", false, 3401, 6000);
+  const fs::path whole = synthetic_run_directory("statistics_whole", false);
+  ASSERT_EQ(fsi_statistics(whole).status, 0);
+  std::string second_argument = "'";  // appended, not operator+ (GCC 12's false -Wrestrict)
+  second_argument += second.string();
+  second_argument += "'";
+  const ProgramRun parts = fsi_statistics(first, second_argument);
+  ASSERT_EQ(parts.status, 0) << parts.output;
+  EXPECT_EQ(summary_value(second / "statistics.yaml", "parts"), 2.0);
+  for (const char* key : {"tip_y_window_start", "tip_y_mean", "lift_amplitude", "drag_mean"}) {
+    EXPECT_DOUBLE_EQ(summary_value(second / "statistics.yaml", key),
+                     summary_value(whole / "statistics.yaml", key))
+        << key;
+  }
+  // The second part alone starts at t = 1.02 s: fewer periods, a later first window.
+  ASSERT_EQ(fsi_statistics(second).status, 0);
+  EXPECT_EQ(summary_value(second / "statistics.yaml", "parts"), 1.0);
 }
 
 TEST(FsiStatistics, RefusesWhatIsNotACoupledRunDirectory) {
@@ -422,6 +454,9 @@ TEST(FsiStatistics, RefusesWhatIsNotACoupledRunDirectory) {
   const ProgramRun bad = fsi_statistics(dir, "--set coupling.force_harmonics=-1");
   EXPECT_EQ(bad.status, 1) << bad.output;
   EXPECT_NE(bad.output.find("force_harmonics"), std::string::npos) << bad.output;
+  const ProgramRun typo = fsi_statistics(dir, "--set coupling.force_harmonic=3");
+  EXPECT_EQ(typo.status, 1) << typo.output;
+  EXPECT_NE(typo.output.find("did you mean 'force_harmonics'"), std::string::npos) << typo.output;
   const ProgramRun other = fsi_statistics(dir, "--set time.end_time=3");
   EXPECT_EQ(other.status, 1) << other.output;
   EXPECT_NE(other.output.find("only coupling.* keys"), std::string::npos) << other.output;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -136,6 +137,20 @@ std::pair<double, double> dense_range(F f, double a, double b) {
   return {lo, hi};
 }
 
+/// How far the kept harmonics of `noise` alone reach, over the tip's window: the fit is linear,
+/// so fit(clean + noise) = fit(clean) + fit(noise), and fit(clean) is the clean signal itself
+/// (it has no content above harmonic 3). The mean and amplitude of the filtered sum can then
+/// differ from the clean signal's by at most max |fit(noise)| <= its amplitude + |its mean|,
+/// plus the reconstruction grid's error at the extrema (400 points per period: under 0.01 N on
+/// 150 N). This bounds the test tolerances below instead of guessing them.
+template <class F>
+double leak_bound(F noise, std::span<const double> crossings) {
+  const Signal n = sample(noise, 2.0, 3e-4);
+  const auto r = harmonic_signal_statistics(n.t, n.y, crossings);
+  EXPECT_TRUE(r.valid) << r.reason;
+  return r.amplitude + std::abs(r.mean) + 0.01;
+}
+
 TEST(HarmonicStatistics, ForceNoiseIsRemovedAndThePeriodicPartKept) {
   const Signal tip = sample(tip_y, 2.0, 3e-4);
   const Signal lift = sample([](double t) { return lift_clean(t) + lift_noise(t); }, 2.0, 3e-4);
@@ -147,15 +162,17 @@ TEST(HarmonicStatistics, ForceNoiseIsRemovedAndThePeriodicPartKept) {
   EXPECT_DOUBLE_EQ(r.window_start, base.window_start);
   EXPECT_DOUBLE_EQ(r.window_end, base.window_end);
   const auto [lo, hi] = dense_range(lift_clean, r.window_start, r.window_end);
-  // The tones are not harmonics of the window, so a little of them leaks into harmonics 1-10:
-  // about 45 N / (pi x 2 periods x 10 harmonics away) ~ 0.7 N per coefficient, so 1 % of the
-  // 150 N amplitude is the bound.
-  EXPECT_NEAR(r.amplitude, 0.5 * (hi - lo), 0.01 * 149.78);
-  EXPECT_NEAR(r.mean, 0.5 * (hi + lo), 0.01 * 149.78);
+  const double leak = leak_bound(lift_noise, base.crossings);
+  // The two tones of 45 and 40 N leak a few N at most into harmonics 1-10: the filter keeps the
+  // periodic part to within 3 % of its amplitude here (the bound is measured, not assumed).
+  EXPECT_LT(leak, 0.03 * 149.78);
+  EXPECT_NEAR(r.amplitude, 0.5 * (hi - lo), leak);
+  EXPECT_NEAR(r.mean, 0.5 * (hi + lo), leak);
   EXPECT_NEAR(r.frequency, kTipFrequency, 1e-3 * kTipFrequency);
-  // What was removed is the noise: its rms is sqrt(45^2 + 40^2) / sqrt(2) = 42.6 N.
-  EXPECT_NEAR(r.residual_rms, std::hypot(45.0, 40.0) / std::sqrt(2.0), 1.0);
-  // The control: max and min of the raw samples are the noise's, about 85 N too wide.
+  // What was removed is the noise: its rms is sqrt(45^2 + 40^2) / sqrt(2) = 42.6 N, less the
+  // little that leaked into the kept harmonics.
+  EXPECT_NEAR(r.residual_rms, std::hypot(45.0, 40.0) / std::sqrt(2.0), leak);
+  // The control: max and min of the raw samples carry the tones, about 85 N wider.
   EXPECT_GT(r.raw_amplitude, 0.5 * (hi - lo) + 50.0);
 }
 
@@ -168,9 +185,10 @@ TEST(HarmonicStatistics, DragAtTwiceTheTipFrequencyReportsItsOwnFrequency) {
   const auto base = periodic_signal_statistics(tip.t, tip.y);
   const auto r = harmonic_signal_statistics(drag.t, drag.y, base.crossings);
   ASSERT_TRUE(r.valid) << r.reason;
+  const double leak = leak_bound(lift_noise, base.crossings);
   EXPECT_NEAR(r.frequency, 2 * kTipFrequency, 2e-3 * kTipFrequency);
-  EXPECT_NEAR(r.mean, 457.3, 0.5);
-  EXPECT_NEAR(r.amplitude, 22.66, 1.0);  // the tones' leakage, ~0.7 N per coefficient as above
+  EXPECT_NEAR(r.mean, 457.3, leak);
+  EXPECT_NEAR(r.amplitude, 22.66, leak);
 }
 
 TEST(HarmonicStatistics, GrowingForceIsNotPeriodic) {

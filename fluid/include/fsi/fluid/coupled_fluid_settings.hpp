@@ -42,7 +42,8 @@ struct CoupledFluidSettings {
   /// Reference values (summary key -> value) printed beside the results; `<key>_error` in summary.
   std::map<std::string, double> reference;
   /// Periodic statistics: relative agreement of the last two periods' amplitudes with the two
-  /// before, for the state to count as periodic (Turek-Hron statistics, coupled_statistics.hpp).
+  /// before, for the state to count as periodic (Turek-Hron statistics, coupled_statistics.hpp);
+  /// filtered forces compare their amplitude over the tip's window with the window before.
   double periodic_tolerance = 0.02;
   /// Drag and lift statistics from their first N harmonics of the tip's y frequency over the
   /// tip's periodic window (0: from the raw signal like the displacement; coupled_statistics.hpp).

@@ -22,9 +22,11 @@
 // 7.5 mm, components near 100-120 Hz of 45 N beside a 138 N fundamental at 5.2 Hz). Their max and
 // min measure that noise, not the flow. harmonic_signal_statistics() therefore takes the force's
 // statistics over the *tip's* periodic window, from the force's first K harmonics of the tip's
-// frequency: the Fourier projection onto cos/sin(2 pi k t / T), k = 0..K, over whole periods T,
-// is exact for the periodic part up to K and removes the rest; mean, amplitude and frequency are
-// then those of the reconstruction, by the same rules as above.
+// frequency: the Fourier projection onto cos/sin(2 pi k t / T), k = 0..K, over whole periods T
+// (trapezoidal rule on the samples). It keeps the periodic part up to harmonic K and drops what
+// lies above; content at frequencies that are not multiples of 1 / (window length) leaks a little
+// into the kept coefficients (tests/fsi/statistics_test.cpp measures how much). Mean, amplitude
+// and frequency are then those of the reconstruction, by the same rules as above.
 #include <span>
 #include <string>
 #include <vector>
@@ -66,7 +68,8 @@ struct HarmonicSettings {
   int harmonics = 10;       ///< K: harmonics of the base frequency kept
   int window_periods = 2;   ///< base periods the statistics are taken over
   double tolerance = 0.02;  ///< periodic when the window's amplitude agrees with the one before
-  int samples_per_period = 400;  ///< reconstruction points per base period, for max and min
+  /// Reconstruction points per base period for max and min (at least 40 per period of harmonic K).
+  int samples_per_period = 400;
 };
 
 /// @brief Statistics of y(t) from its first K harmonics over the last `window_periods` periods
