@@ -58,7 +58,12 @@ def main(dirs):
         s = read_summary(f"{d}/summary.yaml")
         reanalysed = os.path.exists(f"{d}/statistics.yaml")
         if reanalysed:
-            s.update(read_summary(f"{d}/statistics.yaml"))
+            # The statistics come from statistics.yaml alone: drop the run's own first, so that a
+            # key the re-analysis did not write (a signal without statistics) does not survive.
+            stats = read_summary(f"{d}/statistics.yaml")
+            for k in [k for k in s if k.startswith(("tip_", "drag_", "lift_"))] + ["periodic"]:
+                s.pop(k, None)
+            s.update(stats)
         name = d.rstrip("/").split("/")[-1]
         fsi3 = s.get("scene") == "turek-hron-fsi3"
         for k in KEYS:
@@ -82,7 +87,10 @@ def main(dirs):
                       f"dt = {s.get('dt', 0):.3g} s, {int(s.get('steps', 0))} steps to t = "
                       f"{s.get('end_time', 0):.3g} s, wall {s.get('wall_time_s', 0) / 60:.1f} min; "
                       f"`{s.get('command', '')}`"
-                      + ("; statistics by `build/bin/fsi-statistics RUN_DIR`" if reanalysed else ""))
+                      + (f"; statistics by `build/bin/fsi-statistics RUN_DIR"
+                         f"{(' --set ' + s['overrides']) if s.get('overrides') else ''}` "
+                         f"(force_harmonics {int(s.get('force_harmonics', -1))})"
+                         if reanalysed else ""))
     print()
     print("\n".join(footer))
 

@@ -34,11 +34,6 @@ const char* const kFluidProgramDescription =
     "fractional-step projection at every stage (Oks et al. 2022, section 2.1). Runs a scene alone "
     "as a CFD code and writes fluid.xdmf, qoi.csv and summary.yaml into the run directory.";
 
-common::config::Schema fluid_config_schema() {
-  return {"fluid", "fluid.yaml: the Navier-Stokes solver (fluid program)",
-          [](common::config::Block& root) { (void)read_fluid_config(root, "fluid.yaml"); }};
-}
-
 namespace {
 
 using common::log::info;

@@ -60,9 +60,9 @@ bool config_is_coupled(const std::filesystem::path& config_file);
 /// file:line:column and the key path.
 std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::Block root);
 
-/// @brief The fluid program's whole config schema for docs/config.md: fluid.yaml's keys and the
-/// coupled driver's `coupling` block (fluid_config_schema() has the first only, since the solver
-/// library cannot see this one).
+/// @brief The fluid program's config schema for --print-config-reference and docs/config.md:
+/// fluid.yaml's keys and the coupled driver's `coupling` block (here, not beside the solver's
+/// reader, since the solver library cannot see the coupled one).
 common::config::Schema coupled_fluid_config_schema();
 
 /// @brief Read a `transport:` block into the coupler's struct (kind, address_file, host, port,

@@ -22,8 +22,6 @@ namespace fsi::fluid {
 /// @brief The fluid program's description for --help.
 extern const char* const kFluidProgramDescription;
 
-/// @brief The schema of fluid.yaml, for --print-config-reference and docs/config.md.
-common::config::Schema fluid_config_schema();
 
 /// @brief Run the program for parsed options on `comm`; returns the exit code (0). Every user
 /// error (config, mesh, unstable run) throws fsi::common::Error on every rank; main() prints it
