@@ -67,17 +67,18 @@ void summarise_signal(const std::string& signal, const PeriodicSignalStatistics&
 }
 
 /// The statistics of drag or lift: from their first force_harmonics harmonics of the tip's y
-/// frequency over the tip's window (coupled_statistics.hpp says why) when the tip has periods;
-/// else, or with force_harmonics = 0, by the displacement's rules on the raw signal.
+/// frequency over the tip's window (coupled_statistics.hpp says why) when `tip_y` is given; by
+/// the displacement's rules on the raw signal when it is null.
 PeriodicSignalStatistics force_statistics(const std::string& signal, const std::vector<double>& t,
                                           const std::vector<double>& y,
                                           const PeriodicSignalStatistics* tip_y,
                                           const CoupledFluidSettings& settings,
                                           common::SummaryWriter& summary) {
-  PeriodicSettings raw;
-  raw.tolerance = settings.periodic_tolerance;
-  if (settings.force_harmonics == 0 || tip_y == nullptr || !tip_y->valid)
+  if (tip_y == nullptr) {
+    PeriodicSettings raw;
+    raw.tolerance = settings.periodic_tolerance;
     return periodic_signal_statistics(t, y, raw);
+  }
   HarmonicSettings hs;
   hs.harmonics = settings.force_harmonics;
   hs.tolerance = settings.periodic_tolerance;
@@ -157,12 +158,15 @@ RunStatistics summarise_run_statistics(const QoiTable& series, const CoupledFlui
         tip_y = st;
     }
   }
+  // Forces from their harmonics when asked for and the tip has periods to take them over.
+  const PeriodicSignalStatistics* base =
+      settings.force_harmonics > 0 && tip_y && tip_y->valid ? &*tip_y : nullptr;
   for (const char* signal : {"drag", "lift"}) {
     if (series.has(signal)) {
-      const PeriodicSignalStatistics st = force_statistics(
-          signal, t, series.column(signal), tip_y ? &*tip_y : nullptr, settings, summary);
+      const PeriodicSignalStatistics st =
+          force_statistics(signal, t, series.column(signal), base, settings, summary);
       summarise_signal(signal, st, settings, summary, table, out.all_periodic);
-      if (st.valid && st.residual_rms > 0.0) {
+      if (base && st.valid) {
         char line[200];
         std::snprintf(line, sizeof line,
                       "    (%s from its first %d harmonics of tip_y's frequency; raw samples %.5g "

@@ -103,9 +103,10 @@ std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::
               "(Griffith & Luo's immersed FE coupling: velocity at the cells' quadrature "
               "points, L2-projected onto the nodes; forces spread from the same points by "
               "the transpose)")
-          .one_of({"nodes", "quadrature"})
+          .one_of({coupling_point_kind_name(CouplingPointKind::nodes),
+                   coupling_point_kind_name(CouplingPointKind::quadrature)})
           .or_default(coupling_point_kind_name(s.points));
-  s.points = parse_coupling_point_kind(points, "coupling.points");
+  s.points = parse_coupling_point_kind(points, "coupling.points");  // one_of has checked it
   s.quadrature_degree = b.get<int>("quadrature_degree")
                             .doc(
                                 "points: quadrature: degree of the cell rule whose points couple "

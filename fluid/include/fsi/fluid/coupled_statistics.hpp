@@ -19,11 +19,11 @@
 // Forces of an immersed body carry high-frequency content the displacement does not: the flag's
 // force is the difference of the spread elastic force and the inertia m a, with a differenced from
 // the interpolated velocity, and both jump as the coupling points cross fluid cells (on FSI3 at
-// 7.5 mm, components near 100-120 Hz of 45 N beside a 138 N fundamental at 5.2 Hz). Their max and
-// min measure that noise, not the flow. harmonic_signal_statistics() therefore takes the force's
-// statistics over the *tip's* periodic window, from the force's first K harmonics of the tip's
-// frequency: the Fourier projection onto cos/sin(2 pi k t / T), k = 0..K, over whole periods T
-// (trapezoidal rule on the samples). It keeps the periodic part up to harmonic K and drops what
+// 7.5 mm, components near 90 and 120 Hz of 45 N beside a 138 N fundamental at 5.2 Hz). Their max
+// and min measure that noise, not the flow. harmonic_signal_statistics() therefore takes the
+// force's statistics over the *tip's* periodic window, from the force's first K harmonics of the
+// tip's frequency: the Fourier projection onto cos/sin(2 pi k t / T), k = 0..K, over whole periods
+// T (trapezoidal rule on the samples). It keeps the periodic part up to harmonic K and drops what
 // lies above; content at frequencies that are not multiples of 1 / (window length) leaks a little
 // into the kept coefficients (tests/fsi/statistics_test.cpp measures how much). Mean, amplitude
 // and frequency are then those of the reconstruction, by the same rules as above.
@@ -74,9 +74,10 @@ struct HarmonicSettings {
 
 /// @brief Statistics of y(t) from its first K harmonics over the last `window_periods` periods
 /// delimited by `base_crossings` (the crossings of the signal that sets the period, e.g. the tip's
-/// y displacement). Frequency: that of the strongest harmonic k >= 1. Periodic: the
-/// reconstruction's amplitude over the window agrees with that over the window_periods periods
-/// before within `tolerance` (needs 2 window_periods + 1 crossings). See the file comment.
+/// y displacement, on the same time axis: every crossing used must lie in [t.front(), t.back()]).
+/// Frequency: that of the strongest harmonic k >= 1. Periodic: the reconstruction's amplitude over
+/// the window agrees with that over the window_periods periods before within `tolerance` (needs 2
+/// window_periods + 1 crossings). See the file comment.
 PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> y,
                                                     std::span<const double> base_crossings,

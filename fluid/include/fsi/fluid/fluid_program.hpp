@@ -22,7 +22,6 @@ namespace fsi::fluid {
 /// @brief The fluid program's description for --help.
 extern const char* const kFluidProgramDescription;
 
-
 /// @brief Run the program for parsed options on `comm`; returns the exit code (0). Every user
 /// error (config, mesh, unstable run) throws fsi::common::Error on every rank; main() prints it
 /// and exits non-zero. `command_line` is recorded in the run directory's marker.
