@@ -17,7 +17,9 @@
 #include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/run_guard.hpp"
+#include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
+#include "fsi/coupler/partner_gone.hpp"
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/coupled_time_step.hpp"
 #include "fsi/fluid/fluid_checkpoint.hpp"
@@ -48,6 +50,8 @@ common::Mesh load_fluid_mesh(const FluidConfig& config, const common::RunDirecto
                              MPI_Comm comm) {
   common::MeshSpec spec;
   spec.file = config.mesh.file;
+  spec.parameters = config.mesh.parameters.values;
+  spec.parameters_origin = config.mesh.parameters.origin;
   if (config.mesh.size)
     spec.parameters["h"] = *config.mesh.size;
   spec.order = 1;
@@ -128,8 +132,9 @@ std::vector<std::pair<std::string, double>> summary_timings(const common::Timers
 }
 
 /// Everything after the connection; errors from here on are told to the solid by the caller.
+/// `partner_listens` is set once the solid can hear of them (error_before_coupling.hpp).
 int run_connected(coupler::Participant& me, Configs& configs, const common::cli::Options& cli,
-                  const std::vector<std::string>& command_line) {
+                  const std::vector<std::string>& command_line, bool& partner_listens) {
   const MPI_Comm comm = me.comm();
   common::log::configure("fluid", comm, cli.log_level);
   common::log::set_all_ranks(cli.log_all_ranks);
@@ -168,6 +173,8 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   }
 
   const TimeStepProposal proposal = propose_time_step(solver, configs.fluid, configs.coupled);
+  // The agreement's errors are the same on both sides; after it, the solid hears of ours.
+  partner_listens = true;
   const AgreedTimeStep agreed =
       agree_time_step(proposal, configs.coupled.transport.kind, configs.coupled.check_time_step);
   common::log::info("time step: ", agreed.explanation, "; fluid: ", proposal.stable_reason);
@@ -209,15 +216,26 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
 
 int run_coupled_fluid(const common::cli::Options& cli,
                       const std::vector<std::string>& command_line) {
-  Configs configs = read_configs(cli);
-  coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
+  bool partner_listens = false;
   try {
-    return run_connected(me, configs, cli, command_line);
+    Configs configs = read_configs(cli);
+    coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
+    try {
+      return run_connected(me, configs, cli, command_line, partner_listens);
+    } catch (const common::RunStopped&) {
+      throw;  // an agreed stop: the coupling has ended cleanly, the solid stops too
+    } catch (const std::exception& e) {
+      me.abort_partner(e.what());
+      throw;
+    }
   } catch (const common::RunStopped&) {
-    throw;  // an agreed stop: the coupling has ended cleanly, the solid stops too
-  } catch (const std::exception& e) {
-    me.abort_partner(e.what());
     throw;
+  } catch (const coupler::PartnerGone&) {
+    throw;
+  } catch (const common::Error& e) {
+    if (partner_listens)
+      throw;
+    throw coupler::ErrorBeforeCoupling(e.what());
   }
 }
 

@@ -63,6 +63,7 @@ CoupledFluidLoop::CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& 
                 {.label = "fluid",
                  .t_start = solver.time(),
                  .t_end = std::max(end_time, solver.time() + dt),
+                 .step_start = solver.steps(),
                  .live = false}),
       watchdog_("fluid", &common::pending_stop_signal) {
   if (!settings.body_boundaries.empty()) {

@@ -112,7 +112,8 @@ QoiTable join_coupled_series(const std::filesystem::path& dir) {
     add_column(out, "lift", lift);
   } else {
     const QoiTable solid = read_qoi_table(solid_file);
-    FSI_CHECK(solid.rows() >= 2, solid_file.string() << ": fewer than two rows");
+    // One row (the start, in a run shorter than the solid's output.qoi_every) is a constant.
+    FSI_CHECK(solid.rows() >= 1, solid_file.string() << ": no rows (expected the solid's series)");
     const std::vector<double>& ts = solid.column("time");
     // A run still going may have written the fluid's row of a step before the solid's: keep the
     // fluid's times the solid's series covers, instead of holding the solid's last value.

@@ -38,6 +38,7 @@ MeshSettings read_mesh(Block b, const std::filesystem::path& base) {
   b.check(!geo || m.size.has_value() || b.documenting(), "size",
           "is required when mesh.file is a .geo (the mesh size h)");
   b.check(geo || !m.size.has_value(), "size", "only applies to a .geo mesh.file");
+  m.parameters = common::read_geo_parameters(b, geo);
   return m;
 }
 

@@ -110,6 +110,8 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
     common::ScopedTimer t(timers, "mesh");
     common::MeshSpec spec;
     spec.file = config.mesh.file;
+    spec.parameters = config.mesh.parameters.values;
+    spec.parameters_origin = config.mesh.parameters.origin;
     if (config.mesh.size)
       spec.parameters["h"] = *config.mesh.size;
     spec.output_dir = run.path();
@@ -176,7 +178,9 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
                 << solver.steps() << ", t = " << solver.time()
                 << " s, the end of this run (time.end_time = " << t_end << " s, time.max_steps = "
                 << config.time.max_steps << "): raise time.end_time (or time.max_steps) to run on");
-  common::Progress progress(comm, {.label = "fluid", .t_start = solver.time(), .t_end = t_end});
+  common::Progress progress(
+      comm,
+      {.label = "fluid", .t_start = solver.time(), .t_end = t_end, .step_start = solver.steps()});
   const std::int64_t first_step = solver.steps();
   while (!done()) {
     {

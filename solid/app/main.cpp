@@ -14,6 +14,7 @@
 #include "fsi/common/program_rank.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/common/stderr_line.hpp"
+#include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 #include "fsi/solid/coupled_solid_driver.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
@@ -61,6 +62,10 @@ int main(int argc, char** argv) {
     if (fsi::common::first_rank_of_program())
       fsi::common::write_stderr_line("solid", e.what());
     code = e.exit_code();
+  } catch (const fsi::coupler::ErrorBeforeCoupling& e) {
+    // The partner waits for this program in a collective call and cannot hear of the error: leave
+    // without MPI_Finalize, so that mpirun ends it too (error_before_coupling.hpp).
+    fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program());
   } catch (const fsi::coupler::PartnerGone& e) {
     // The partner's processes have vanished: report and leave without MPI_Finalize, which would
     // wait for them until mpirun ends the job (partner_gone.hpp). Outputs are closed already.

@@ -19,7 +19,9 @@
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/common/summary_writer.hpp"
+#include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
+#include "fsi/coupler/partner_gone.hpp"
 #include "fsi/solid/coupled_critical_step.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/coupled_time_step.hpp"
@@ -55,6 +57,8 @@ common::Mesh load_solid_mesh(const SolidConfig& config, const common::RunDirecto
                              MPI_Comm comm) {
   common::MeshSpec spec;
   spec.file = config.mesh.file;
+  spec.parameters = config.mesh.parameters.values;
+  spec.parameters_origin = config.mesh.parameters.origin;
   if (config.mesh.size)
     spec.parameters["h"] = *config.mesh.size;
   spec.order = 2;
@@ -119,8 +123,10 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
   s.write(comm, run.path() / "solid-summary.yaml");
 }
 
+/// Everything after the connection. `partner_listens` is set once the fluid can hear of an error
+/// (error_before_coupling.hpp).
 int run_connected(coupler::Participant& me, const Configs& c, const common::cli::Options& cli,
-                  const std::vector<std::string>& command_line) {
+                  const std::vector<std::string>& command_line, bool& partner_listens) {
   const MPI_Comm comm = me.comm();
   common::log::configure("solid", comm, cli.log_level);
   common::log::set_all_ranks(cli.log_all_ranks);
@@ -167,6 +173,8 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   // also bound by the fluid's cells (time_step_agreement.hpp).
   if (points.kind() == CouplingPointKind::quadrature)
     proposal.cell_bound_wave_speed = critical.wave_speed;
+  // The agreement's errors are the same on both sides; after it, the fluid hears of ours.
+  partner_listens = true;
   const AgreedTimeStep agreed =
       agree_time_step(proposal, c.coupled.transport.kind, c.coupled.check_time_step);
   common::log::info("time step: ", agreed.explanation);
@@ -232,15 +240,26 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
 
 int run_coupled_solid(const common::cli::Options& cli,
                       const std::vector<std::string>& command_line) {
-  const Configs configs = read_configs(cli);
-  coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
+  bool partner_listens = false;
   try {
-    return run_connected(me, configs, cli, command_line);
+    const Configs configs = read_configs(cli);
+    coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
+    try {
+      return run_connected(me, configs, cli, command_line, partner_listens);
+    } catch (const common::RunStopped&) {
+      throw;  // an agreed stop: the coupling has ended cleanly, the fluid stops too
+    } catch (const std::exception& e) {
+      me.abort_partner(e.what());
+      throw;
+    }
   } catch (const common::RunStopped&) {
-    throw;  // an agreed stop: the coupling has ended cleanly, the fluid stops too
-  } catch (const std::exception& e) {
-    me.abort_partner(e.what());
     throw;
+  } catch (const coupler::PartnerGone&) {
+    throw;
+  } catch (const common::Error& e) {
+    if (partner_listens)
+      throw;
+    throw coupler::ErrorBeforeCoupling(e.what());
   }
 }
 

@@ -52,6 +52,7 @@ CoupledSolidLoop::CoupledSolidLoop(MPI_Comm comm, const SolidModel& model,
       progress_(comm, {.label = "solid",
                        .t_start = restart ? run.dt * static_cast<double>(restart->step) : 0.0,
                        .t_end = run.dt * run.steps,
+                       .step_start = restart ? restart->step : 0,
                        .live = false}),
       watchdog_("solid", &common::pending_stop_signal) {
   for (const PointSettings& p : points) {

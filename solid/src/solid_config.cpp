@@ -44,6 +44,7 @@ SolidMeshSettings read_mesh(Block b, const std::filesystem::path& config_file) {
                .optional();
   b.check(!m.size || m.file.extension() == ".geo", "size",
           "is only meaningful for a .geo geometry (the mesh " + file + " is read as it is)");
+  m.parameters = common::read_geo_parameters(b, m.file.extension() == ".geo");
   return m;
 }
 

@@ -155,8 +155,10 @@ void run_dynamic(Run& run) {
                 << integrator.steps() << ", t = " << integrator.time()
                 << " s, the end of this run (" << steps
                 << " steps): raise time.end_time (or time.max_steps) to run on");
-  fsi::common::Progress progress(
-      run.comm, {.label = "solid", .t_start = integrator.time(), .t_end = dt * steps});
+  fsi::common::Progress progress(run.comm, {.label = "solid",
+                                            .t_start = integrator.time(),
+                                            .t_end = dt * steps,
+                                            .step_start = integrator.steps()});
   for (std::int64_t n = integrator.steps() + 1; n <= steps; ++n) {
     const double h = std::min(dt, time.end_time - integrator.time());
     {
@@ -221,6 +223,8 @@ fsi::common::Mesh load_solid_mesh(const SolidConfig& config,
   ScopedTimer t(timers, "mesh");
   fsi::common::MeshSpec spec;
   spec.file = config.mesh.file;
+  spec.parameters = config.mesh.parameters.values;
+  spec.parameters_origin = config.mesh.parameters.origin;
   if (config.mesh.size) {
     spec.parameters["h"] = *config.mesh.size;
   }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "fluid_test_meshes.hpp"
 #include "fsi/common/config.hpp"
@@ -141,6 +142,35 @@ TEST(BadInput, ProbeNamesOfThePressureDifference) {
   std::string yaml = kValid;
   yaml += "quantities:\n  probes: [{name: a, x: [0.5, 0.5]}]\n  pressure_difference: [a, b]\n";
   expect_error([&] { read(yaml); }, {"quantities.pressure_difference", "'b'"});
+}
+
+// mesh.parameters: the .geo's other numbers by name, from the file and from --set; the names
+// themselves are checked by the mesher against the .geo (tests/mesh/gmsh_mesher_test.cpp).
+TEST(MeshParameters, AreReadFromTheFileAndFromSet) {
+  std::string yaml = kValid;
+  yaml.replace(yaml.find("{file: square.msh}"), 18,
+               "{file: scene.geo, size: 0.01, parameters: {h_far: 0.04}}");
+  const FluidConfig config = read(yaml, {"mesh.parameters.box_x0=0.2"});
+  EXPECT_EQ(config.mesh.parameters.values,
+            (std::map<std::string, double>{{"box_x0", 0.2}, {"h_far", 0.04}}));
+  EXPECT_NE(config.mesh.parameters.origin.find("fluid.yaml:1:"), std::string::npos)
+      << config.mesh.parameters.origin;
+  EXPECT_NE(config.mesh.parameters.origin.find("mesh.parameters"), std::string::npos);
+  // Without the block there are none, and no origin.
+  std::string plain = kValid;
+  plain.replace(plain.find("{file: square.msh}"), 18, "{file: scene.geo, size: 0.01}");
+  EXPECT_TRUE(read(plain).mesh.parameters.values.empty());
+}
+
+TEST(MeshParameters, RefuseTheMeshSizeAMshAndNonNumbers) {
+  std::string geo = kValid;
+  geo.replace(geo.find("{file: square.msh}"), 18, "{file: scene.geo, size: 0.01}");
+  expect_error([&] { read(geo, {"mesh.parameters.h=0.02"}); },
+               {"mesh.parameters.h", "is the mesh size: set it with mesh.size"});
+  expect_error([&] { read(geo, {"mesh.parameters.h_far=fine"}); },
+               {"mesh.parameters.h_far", "'fine'"});
+  expect_error([&] { read(kValid, {"mesh.parameters.h_far=0.04"}); },
+               {"mesh.parameters", "only applies to a .geo mesh.file"});
 }
 
 }  // namespace

@@ -186,6 +186,17 @@ TEST(GmshMesher, UnknownParameterNamesTheDeclaredOnes) {
        "it declares: Parameters/h, Parameters/r"});
 }
 
+TEST(GmshMesher, UnknownParameterNamesWhereItWasSet) {
+  MeshSpec spec;
+  spec.file = data_dir() / "rectangle_with_hole.geo";
+  spec.parameters = {{"h", 0.1}, {"r_hole", 0.2}};
+  spec.parameters_origin = "fluid.yaml:3:9: mesh.parameters";
+  spec.output_dir = output_dir("hole_origin");
+  expect_error([&] { load_mesh(spec); },
+               {"parameter 'r_hole'", "it declares: Parameters/h, Parameters/r",
+                "it was set by fluid.yaml:3:9: mesh.parameters"});
+}
+
 TEST(GmshMesher, OptionsSetByOneGeoDoNotLeakIntoTheNext) {
   const Mesh before = mesh_geo("unit_square.geo", 1, false, "leak_before");
   const auto dir = output_dir("leak_geo");

@@ -21,6 +21,7 @@ foreach(np 1 2)
 endforeach()
 list(APPEND _cases "fluid_stop_sigint.np1|stop 1 fluid INT|mpi|1"
      "solid_stop_sigterm.np1|stop 1 solid TERM|mpi|1" "solid_stop_sigint.np2|stop 2 solid INT|mpi|2"
+     "fsi_stop_sigterm_launcher.np1|fsi_stop 1 launcher|coupling|2"
      "fsi_kill_solid.np1|fsi_kill 1|coupling|2"
      "fsi_restart.step20.np1_to_np2|fsi 1 20 2|coupling|3"
      # mpirun would take 2 x 20 s to end the survivor: the process watch must do it (issue 7).

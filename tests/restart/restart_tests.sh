@@ -12,9 +12,10 @@
 #                                     fsirun: 2 STEP steps uninterrupted, and resumed from the
 #                                     checkpoints of STEP (on RESUME_RANKS fluid ranks); both
 #                                     programs' last checkpoints agree
-#   restart_tests.sh fsi_stop RANKS PROGRAM   SIGTERM to one rank of PROGRAM (fluid or solid) in a
-#                                     coupled run: both programs checkpoint the same step and exit
-#                                     143 within 10 s; the pair resumes
+#   restart_tests.sh fsi_stop RANKS PROGRAM   SIGTERM to one rank of PROGRAM (fluid or solid), or
+#                                     to fsirun itself (launcher), in a coupled run: both programs
+#                                     checkpoint the same step, the job exits 143 within 10 s and
+#                                     fsirun reports a stop; the pair resumes
 #   restart_tests.sh fsi_kill RANKS [PROGRAM [TIMEOUT]]   kill -9 of the solid (or PROGRAM)
 #                                     mid-run: the job ends non-zero within 10 s naming the killed
 #                                     rank, also when mpirun's odls_base_sigkill_timeout is TIMEOUT
@@ -217,7 +218,11 @@ fsi_stop)
   background run --set time.end_time=10
   for _ in $(seq 600); do grep -q "solid.*t = " "$out/run.log" 2>/dev/null && break; sleep 0.1; done
   sleep 1
-  pid=$(pid_of "$extra" run)
+  if [ "$extra" = launcher ]; then  # fsirun itself (a session's end, a batch system's stop)
+    pid=$(pgrep -n -f "$bin/fsirun .*--output $out/run( |\$)")
+  else
+    pid=$(pid_of "$extra" run)
+  fi
   [ -n "$pid" ] || { cat "$out/run.log"; fail "no $extra process to signal"; }
   start=$(date +%s.%N)
   kill -TERM "$pid"
@@ -229,6 +234,9 @@ fsi_stop)
     fail "no stop message from the fluid"
   grep -q "solid: stopped by SIGTERM after step [0-9]* .*last checkpoint: " "$out/run.log" ||
     fail "no stop message from the solid"
+  grep -q "^\[fsirun\] stopped by SIGTERM; to resume, run the same command with --restart $out/run" \
+    "$out/run.log" || fail "fsirun did not report the stop"
+  grep -q "the job failed" "$out/run.log" && fail "fsirun called the stop a failure"
   f=$(ls "$out/run/checkpoints/"fluid_*.h5) s=$(ls "$out/run/checkpoints/"solid_*.h5)
   [ "$(attribute "$f" step)" = "$(attribute "$s" step)" ] || fail "checkpoints of different steps: $f $s"
   step=$(attribute "$f" step)

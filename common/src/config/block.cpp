@@ -73,6 +73,16 @@ bool Block::contains(std::string_view key) const {
   return !documenting() && detail::lookup(*state_, std::string(key)).IsDefined();
 }
 
+std::vector<std::string> Block::keys() const {
+  std::vector<std::string> names;
+  if (documenting() || !state_->present || !state_->node.IsMap())
+    return names;
+  for (auto it = state_->node.begin(); it != state_->node.end(); ++it) {
+    names.push_back(it->first.Scalar());
+  }
+  return names;
+}
+
 void Block::check(bool ok, std::string_view key, std::string_view message) const {
   if (ok || documenting())
     return;

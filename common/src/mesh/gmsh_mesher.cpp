@@ -126,7 +126,10 @@ void check_parameters(const GmshMeshingOptions& opts) {
                                 << onelab_name(parameter)
                                 << "') is not declared by the .geo with DefineConstant "
                                    "(it declares: "
-                                << declared_parameters() << ")");
+                                << declared_parameters() << ")"
+                                << (opts.parameters_origin.empty()
+                                        ? std::string()
+                                        : "; it was set by " + opts.parameters_origin));
   }
 }
 

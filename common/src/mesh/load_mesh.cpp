@@ -27,6 +27,7 @@ GmshMeshingOptions meshing_options(const MeshSpec& spec) {
   GmshMeshingOptions opts;
   opts.geo = spec.file;
   opts.parameters = spec.parameters;
+  opts.parameters_origin = spec.parameters_origin;
   opts.order = spec.order;
   opts.output = mesh_file_for(spec);
   opts.binary = spec.binary;

@@ -98,6 +98,11 @@ class Block {
   /// it.
   [[nodiscard]] bool contains(std::string_view key) const;
 
+  /// @brief The keys written in this block (in the file or by --set), in file order; none in
+  ///        document mode or when the block is absent. For blocks whose keys are names chosen by
+  ///        the user (a .geo's parameters): read each one with get(), and finish() still checks.
+  [[nodiscard]] std::vector<std::string> keys() const;
+
   /// @brief Throw an Error located at `key` (or at the block if the key is absent) unless `ok`.
   ///        Skipped in document mode, where values are placeholders. For cross-key rules:
   ///        b.check(t_end > t_start, "t_end", "must be > t_start");  ->  "...: t_end must be > ..."

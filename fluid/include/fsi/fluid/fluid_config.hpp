@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fsi/common/config_block.hpp"
+#include "fsi/common/mesh_parameters.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/fluid/boundary_conditions.hpp"
 #include "fsi/fluid/butcher_tableau.hpp"
@@ -31,6 +32,7 @@ struct MeshSettings {
   std::filesystem::path file;  ///< .geo or .msh, absolute (resolved against the config's folder)
   std::optional<double>
       size;  ///< .geo only: value of the .geo's "h" parameter (ONELAB Parameters/h)
+  common::GeoParameters parameters;  ///< .geo only: its other parameters (mesh.parameters)
 };
 
 /// @brief Fluid properties. The solver works with the kinematic pressure p/rho (seed eq. 1);

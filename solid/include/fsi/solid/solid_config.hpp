@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "fsi/common/config_block.hpp"
+#include "fsi/common/mesh_parameters.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/solid/boundary_conditions.hpp"
 #include "fsi/solid/linear_solver.hpp"
@@ -36,8 +37,9 @@ namespace fsi::solid {
 
 /// @brief Where the mesh comes from: a .geo meshed with quadratic cells at `size`, or a .msh.
 struct SolidMeshSettings {
-  std::filesystem::path file;  ///< absolute (resolved against the config file's folder)
-  std::optional<double> size;  ///< .geo only: its "h" parameter (ONELAB Parameters/h)
+  std::filesystem::path file;        ///< absolute (resolved against the config file's folder)
+  std::optional<double> size;        ///< .geo only: its "h" parameter (ONELAB Parameters/h)
+  common::GeoParameters parameters;  ///< .geo only: its other parameters (mesh.parameters)
 };
 
 enum class AnalysisKind { static_equilibrium, dynamic };

@@ -1,0 +1,30 @@
+#include "fsi/common/mesh_parameters.hpp"
+
+namespace fsi::common {
+
+GeoParameters read_geo_parameters(const config::Block& mesh, bool geo) {
+  GeoParameters parameters;
+  const std::optional<config::Block> block =
+      mesh.block("parameters")
+          .doc(
+              ".geo only: the geometry's other parameters by name, e.g. {h_far: 0.01}: each "
+              "number the .geo declares with DefineConstant[NAME = {default, Name "
+              "\"Parameters/NAME\"}] (the scene's .geo lists them; the mesh size h is "
+              "mesh.size). A name the .geo does not declare stops the run, naming the ones it "
+              "does")
+          .optional();
+  if (!block)
+    return parameters;
+  const std::vector<std::string> names = block->keys();
+  mesh.check(geo || names.empty(), "parameters",
+             "only applies to a .geo mesh.file (a .msh is read as it is)");
+  parameters.origin = block->location() + ": " + block->path();
+  for (const std::string& name : names) {
+    block->check(name != "h", name, "is the mesh size: set it with mesh.size");
+    parameters.values[name] =
+        block->get<double>(name).doc("a parameter the .geo declares").required();
+  }
+  return parameters;
+}
+
+}  // namespace fsi::common
