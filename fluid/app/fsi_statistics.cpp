@@ -12,9 +12,7 @@
 #include <mpi.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,26 +35,6 @@ constexpr const char* kUsage =
     "  of its fluid.config.resolved.yaml changed by --set (e.g. --set\n"
     "  coupling.force_harmonics=0); several RUN_DIRs: the parts of one resumed run, in time\n"
     "  order. Prints them and writes statistics.yaml into the last RUN_DIR.\n";
-
-/// The `coupling:` block of a resolved config (top-level keys start in column 0), as a document
-/// of its own: the settings' reader can then refuse unknown keys (a mistyped --set) with
-/// finish() without reading the rest of the config.
-std::string coupling_block_text(const fs::path& config) {
-  std::ifstream in(config);
-  FSI_CHECK(in, config.string() << ": cannot be read");
-  std::ostringstream out;
-  std::string line;
-  bool inside = false;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line[0] != ' ' && line[0] != '#' && line[0] != '-')
-      inside = line.rfind("coupling:", 0) == 0;
-    if (inside)
-      out << line << "\n";
-  }
-  FSI_CHECK(!out.str().empty(), config.string()
-                                    << " has no top-level 'coupling' block: not a coupled run");
-  return out.str();
-}
 
 /// One part's series: qoi.csv once the run has ended, else the two programs' series joined.
 QoiTable part_series(const fs::path& dir) {
@@ -107,12 +85,13 @@ int run(const std::vector<std::string>& args) {
   const fs::path config = dir / "fluid.config.resolved.yaml";
   FSI_CHECK(fs::exists(config),
             config.string() << " not found: RUN_DIR must be the run directory of a coupled run");
-  const auto doc = fsi::common::config::Document::from_string(coupling_block_text(config),
-                                                              config.string(), overrides);
+  const auto doc = fsi::common::config::Document::from_file(config, overrides);
   const fsi::common::config::Block root = doc.root("fluid");
   const auto settings = fsi::fluid::read_coupled_fluid_settings(root);
-  root.finish();  // a mistyped --set key is refused, not ignored
-  FSI_CHECK(settings.has_value(), config.string() << " has no 'coupling' block");
+  FSI_CHECK(settings.has_value(),
+            config.string() << " has no top-level 'coupling' block: not a coupled run");
+  // Only the coupling block is read here: finish() on it alone refuses a mistyped --set key.
+  root.block("coupling").required().finish();
 
   QoiTable series = part_series(parts.front());
   for (std::size_t p = 1; p < parts.size(); ++p)
