@@ -243,6 +243,29 @@ TEST(ConfigRules, ContainsDoesNotCountAsReading) {
   EXPECT_THROW(root.finish(), Error);
 }
 
+// Blocks of user-chosen names (a .geo's parameters): keys() lists what is written, in file order
+// with --set additions after; reading each one satisfies finish(), and one left unread does not.
+TEST(ConfigRules, KeysListsTheWrittenKeysAndFinishStillChecks) {
+  const auto doc = Document::from_string("p: {zeta: 1, alpha: 2}\n", "x.yaml", {"p.mid=3"});
+  Block root = doc.root("x");
+  const Block p = root.block("p").required();
+  EXPECT_EQ(p.keys(), (std::vector<std::string>{"zeta", "alpha", "mid"}));
+  EXPECT_TRUE(root.block("absent").or_empty().keys().empty());
+  EXPECT_EQ(p.get<double>("zeta").required(), 1.0);
+  EXPECT_EQ(p.get<double>("alpha").required(), 2.0);
+  try {
+    root.finish();
+    ADD_FAILURE() << "the unread key 'mid' was not reported";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--set p.mid=3: unknown key 'mid' in 'p'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(p.get<double>("mid").required(), 3.0);
+  root.finish();
+  EXPECT_TRUE(Document::for_reference().root("x").block("p").or_empty().keys().empty());
+}
+
 TEST(ConfigRules, ReaderBugsAreInternalErrors) {
   const auto doc = Document::from_string("a: 1\n", "x.yaml");
   Block root = doc.root("x");
