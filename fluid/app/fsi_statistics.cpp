@@ -88,8 +88,8 @@ int run(const std::vector<std::string>& args) {
   const auto doc = fsi::common::config::Document::from_file(config, overrides);
   const fsi::common::config::Block root = doc.root("fluid");
   const auto settings = fsi::fluid::read_coupled_fluid_settings(root);
-  FSI_CHECK(settings.has_value(),
-            config.string() << " has no top-level 'coupling' block: not a coupled run");
+  FSI_CHECK(settings.has_value(), config.string()
+                                      << " has no top-level 'coupling' block: not a coupled run");
   // Only the coupling block is read here: finish() on it alone refuses a mistyped --set key.
   root.block("coupling").required().finish();
 
