@@ -5,7 +5,8 @@
 // Graded: size h in the box the flag sweeps (plus a margin for its boundary layers and the near
 // wake), growing linearly over `grade` to h_far elsewhere.
 //
-// Parameters (set from fluid.yaml mesh.size, or --set mesh.parameters...):
+// Parameters: h is fluid.yaml's mesh.size, the others are set by name in its mesh.parameters
+// (e.g. fsirun turek-hron-fsi2 --set fluid.mesh.parameters.h_far=0.01):
 DefineConstant[ h = {0.005, Name "Parameters/h"} ];
 DefineConstant[ h_far = {4 * h, Name "Parameters/h_far"} ];
 DefineConstant[ box_x0 = {0.12, Name "Parameters/box_x0"} ];

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int code = 0;
+  bool driver_started = false;  // errors before it (command line, config kind) are ours alone
   try {
     const auto options = fsi::common::cli::parse(argc, argv);
     if (options.help) {
@@ -37,7 +38,9 @@ int main(int argc, char** argv) {
     } else {
       fsi::common::log::configure("fluid", MPI_COMM_WORLD, options.log_level);
       fsi::common::log::set_all_ranks(options.log_all_ranks);
-      if (fsi::fluid::config_is_coupled(options.config_file)) {
+      const bool coupled = fsi::fluid::config_is_coupled(options.config_file);
+      driver_started = true;
+      if (coupled) {
         // A `coupling:` block: run with the solid program (coupled_fluid_driver.hpp, fsirun).
         code = fsi::fluid::run_coupled_fluid(options, std::vector<std::string>(argv, argv + argc));
       } else {
@@ -59,6 +62,10 @@ int main(int argc, char** argv) {
     // wait for them until mpirun ends the job (partner_gone.hpp). Outputs are closed already.
     fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program());
   } catch (const fsi::common::Error& e) {
+    // Before a driver runs (the command line, a config that does not parse) the partner of an
+    // MPMD job waits for this program while connecting: leave as error_before_coupling.hpp says.
+    if (!driver_started && fsi::common::world_holds_other_programs())
+      fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program());
     // User errors are raised on every rank alike (collective checks): rank 0 reports.
     if (fsi::common::first_rank_of_program())
       fsi::common::write_stderr_line("fluid", std::string("error: ") + e.what());

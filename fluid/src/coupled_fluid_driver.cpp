@@ -19,7 +19,6 @@
 #include "fsi/common/run_guard.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
-#include "fsi/coupler/partner_gone.hpp"
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/coupled_time_step.hpp"
 #include "fsi/fluid/fluid_checkpoint.hpp"
@@ -51,7 +50,7 @@ common::Mesh load_fluid_mesh(const FluidConfig& config, const common::RunDirecto
   common::MeshSpec spec;
   spec.file = config.mesh.file;
   spec.parameters = config.mesh.parameters.values;
-  spec.parameters_origin = config.mesh.parameters.origin;
+  spec.parameter_origins = config.mesh.parameters.origins;
   if (config.mesh.size)
     spec.parameters["h"] = *config.mesh.size;
   spec.order = 1;
@@ -131,10 +130,11 @@ std::vector<std::pair<std::string, double>> summary_timings(const common::Timers
   return out;
 }
 
-/// Everything after the connection; errors from here on are told to the solid by the caller.
-/// `partner_listens` is set once the solid can hear of them (error_before_coupling.hpp).
+/// Everything after the connection. Errors are told to the solid by the caller once
+/// `stage.partner_listens` is set, at the time-step agreement; before, the caller leaves without
+/// MPI_Finalize instead (error_before_coupling.hpp).
 int run_connected(coupler::Participant& me, Configs& configs, const common::cli::Options& cli,
-                  const std::vector<std::string>& command_line, bool& partner_listens) {
+                  const std::vector<std::string>& command_line, coupler::CouplingStage& stage) {
   const MPI_Comm comm = me.comm();
   common::log::configure("fluid", comm, cli.log_level);
   common::log::set_all_ranks(cli.log_all_ranks);
@@ -160,11 +160,9 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   common::log::info("fluid mesh: ", mesh.num_global_nodes, " nodes, ", mesh.num_global_cells,
                     " cells on ", common::comm_size(comm), " rank(s)");
   FluidSolver solver(mesh, configs.fluid, &timers);
-  // Checkpoints and stops (agreed with the solid each step), and the state a restart resumes:
-  // before the handshake, which compares the restart steps of both programs.
+  // The state a restart resumes: before the handshake, which compares the restart steps of both
+  // programs.
   const std::string config_hash = common::config_fingerprint(configs.doc.resolved_yaml());
-  common::RunGuard guard(comm, configs.fluid.checkpoint, run.path(),
-                         {.program = "fluid", .config_hash = config_hash});
   std::vector<double> force;
   if (cli.restart_dir) {
     force.assign(static_cast<std::size_t>(solver.dim()) * mesh.num_local_nodes(), 0.0);
@@ -174,10 +172,15 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
 
   const TimeStepProposal proposal = propose_time_step(solver, configs.fluid, configs.coupled);
   // The agreement's errors are the same on both sides; after it, the solid hears of ours.
-  partner_listens = true;
+  stage.partner_listens = true;
   const AgreedTimeStep agreed =
       agree_time_step(proposal, configs.coupled.transport.kind, configs.coupled.check_time_step);
   common::log::info("time step: ", agreed.explanation, "; fluid: ", proposal.stable_reason);
+  // Checkpoints and stops (agreed with the solid each step). Its SIGTERM handler is installed
+  // only now: before the agreement, mpirun's SIGTERM after a solid error must end this program,
+  // not wait as a stop request inside the agreement's collective (error_before_coupling.hpp).
+  common::RunGuard guard(comm, configs.fluid.checkpoint, run.path(),
+                         {.program = "fluid", .config_hash = config_hash});
 
   coupler::FluidCouplingSettings cs;
   cs.shared = shared_settings(agreed.dt, configs.fluid, configs.coupled.transport.kind);
@@ -216,27 +219,19 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
 
 int run_coupled_fluid(const common::cli::Options& cli,
                       const std::vector<std::string>& command_line) {
-  bool partner_listens = false;
-  try {
+  return coupler::run_coupled_program([&](coupler::CouplingStage& stage) {
     Configs configs = read_configs(cli);
+    stage.transport = configs.coupled.transport.kind;
     coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
     try {
-      return run_connected(me, configs, cli, command_line, partner_listens);
+      return run_connected(me, configs, cli, command_line, stage);
     } catch (const common::RunStopped&) {
       throw;  // an agreed stop: the coupling has ended cleanly, the solid stops too
     } catch (const std::exception& e) {
       me.abort_partner(e.what());
       throw;
     }
-  } catch (const common::RunStopped&) {
-    throw;
-  } catch (const coupler::PartnerGone&) {
-    throw;
-  } catch (const common::Error& e) {
-    if (partner_listens)
-      throw;
-    throw coupler::ErrorBeforeCoupling(e.what());
-  }
+  });
 }
 
 }  // namespace fsi::fluid

@@ -112,7 +112,8 @@ QoiTable join_coupled_series(const std::filesystem::path& dir) {
     add_column(out, "lift", lift);
   } else {
     const QoiTable solid = read_qoi_table(solid_file);
-    // One row (the start, in a run shorter than the solid's output.qoi_every) is a constant.
+    // The solid records its last step too, so an ended run's series spans the fluid's; a run
+    // still going or stopped holds at least its first row (a resumed one, its first record).
     FSI_CHECK(solid.rows() >= 1, solid_file.string() << ": no rows (expected the solid's series)");
     const std::vector<double>& ts = solid.column("time");
     // A run still going may have written the fluid's row of a step before the solid's: keep the

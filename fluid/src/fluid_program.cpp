@@ -111,7 +111,7 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
     common::MeshSpec spec;
     spec.file = config.mesh.file;
     spec.parameters = config.mesh.parameters.values;
-    spec.parameters_origin = config.mesh.parameters.origin;
+    spec.parameter_origins = config.mesh.parameters.origins;
     if (config.mesh.size)
       spec.parameters["h"] = *config.mesh.size;
     spec.output_dir = run.path();

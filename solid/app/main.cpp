@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int code = 0;
+  bool driver_started = false;  // errors before it (command line, config kind) are ours alone
   try {
     const auto options = fsi::common::cli::parse(argc, argv);
     if (options.help) {
@@ -53,9 +54,10 @@ int main(int argc, char** argv) {
       const std::vector<std::string> command_line(argv, argv + argc);
       // A `coupling:` block makes the scene coupled: FSI mode with the fluid program
       // (coupled_solid_driver.hpp); otherwise the standalone solid (solid_run.hpp).
-      code = fsi::solid::config_is_coupled(options.config_file)
-                 ? fsi::solid::run_coupled_solid(options, command_line)
-                 : fsi::solid::run_solid(options, command_line, MPI_COMM_WORLD);
+      const bool coupled = fsi::solid::config_is_coupled(options.config_file);
+      driver_started = true;
+      code = coupled ? fsi::solid::run_coupled_solid(options, command_line)
+                     : fsi::solid::run_solid(options, command_line, MPI_COMM_WORLD);
     }
   } catch (const fsi::common::RunStopped& e) {
     // A clean stop by SIGINT/SIGTERM, checkpoint written: the shell's 128 + signal.
@@ -71,6 +73,10 @@ int main(int argc, char** argv) {
     // wait for them until mpirun ends the job (partner_gone.hpp). Outputs are closed already.
     fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program());
   } catch (const fsi::common::Error& e) {
+    // Before a driver runs (the command line, a config that does not parse) the partner of an
+    // MPMD job waits for this program while connecting: leave as error_before_coupling.hpp says.
+    if (!driver_started && fsi::common::world_holds_other_programs())
+      fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program());
     // User errors and failed steps are raised on every rank alike (the solid is replicated).
     // In a coupled run the solid's first rank is not world rank 0 (program_rank.hpp).
     if (fsi::common::first_rank_of_program())

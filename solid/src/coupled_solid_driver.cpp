@@ -21,7 +21,6 @@
 #include "fsi/common/summary_writer.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
-#include "fsi/coupler/partner_gone.hpp"
 #include "fsi/solid/coupled_critical_step.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/coupled_time_step.hpp"
@@ -58,7 +57,7 @@ common::Mesh load_solid_mesh(const SolidConfig& config, const common::RunDirecto
   common::MeshSpec spec;
   spec.file = config.mesh.file;
   spec.parameters = config.mesh.parameters.values;
-  spec.parameters_origin = config.mesh.parameters.origin;
+  spec.parameter_origins = config.mesh.parameters.origins;
   if (config.mesh.size)
     spec.parameters["h"] = *config.mesh.size;
   spec.order = 2;
@@ -123,10 +122,10 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
   s.write(comm, run.path() / "solid-summary.yaml");
 }
 
-/// Everything after the connection. `partner_listens` is set once the fluid can hear of an error
+/// Everything after the connection. `stage.partner_listens` is set once the fluid can hear of an error
 /// (error_before_coupling.hpp).
 int run_connected(coupler::Participant& me, const Configs& c, const common::cli::Options& cli,
-                  const std::vector<std::string>& command_line, bool& partner_listens) {
+                  const std::vector<std::string>& command_line, coupler::CouplingStage& stage) {
   const MPI_Comm comm = me.comm();
   common::log::configure("solid", comm, cli.log_level);
   common::log::set_all_ranks(cli.log_all_ranks);
@@ -174,7 +173,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   if (points.kind() == CouplingPointKind::quadrature)
     proposal.cell_bound_wave_speed = critical.wave_speed;
   // The agreement's errors are the same on both sides; after it, the fluid hears of ours.
-  partner_listens = true;
+  stage.partner_listens = true;
   const AgreedTimeStep agreed =
       agree_time_step(proposal, c.coupled.transport.kind, c.coupled.check_time_step);
   common::log::info("time step: ", agreed.explanation);
@@ -240,27 +239,19 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
 
 int run_coupled_solid(const common::cli::Options& cli,
                       const std::vector<std::string>& command_line) {
-  bool partner_listens = false;
-  try {
+  return coupler::run_coupled_program([&](coupler::CouplingStage& stage) {
     const Configs configs = read_configs(cli);
+    stage.transport = configs.coupled.transport.kind;
     coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
     try {
-      return run_connected(me, configs, cli, command_line, partner_listens);
+      return run_connected(me, configs, cli, command_line, stage);
     } catch (const common::RunStopped&) {
       throw;  // an agreed stop: the coupling has ended cleanly, the fluid stops too
     } catch (const std::exception& e) {
       me.abort_partner(e.what());
       throw;
     }
-  } catch (const common::RunStopped&) {
-    throw;
-  } catch (const coupler::PartnerGone&) {
-    throw;
-  } catch (const common::Error& e) {
-    if (partner_listens)
-      throw;
-    throw coupler::ErrorBeforeCoupling(e.what());
-  }
+  });
 }
 
 }  // namespace fsi::solid

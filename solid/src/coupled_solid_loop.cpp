@@ -101,7 +101,9 @@ CoupledSolidLoop::~CoupledSolidLoop() = default;
 void CoupledSolidLoop::run() {
   while (step_ < run_.steps) {
     step();
-    if (run_.qoi_every > 0 && step_ % run_.qoi_every == 0)
+    // Every qoi_every steps, and the last step: the series reaches the end of the run (the fluid
+    // joins its own rows up to the solid's last time).
+    if (run_.qoi_every > 0 && (step_ % run_.qoi_every == 0 || step_ == run_.steps))
       record();
     if (run_.output_every > 0 && step_ % run_.output_every == 0)
       write_fields();

@@ -224,7 +224,7 @@ fsi::common::Mesh load_solid_mesh(const SolidConfig& config,
   fsi::common::MeshSpec spec;
   spec.file = config.mesh.file;
   spec.parameters = config.mesh.parameters.values;
-  spec.parameters_origin = config.mesh.parameters.origin;
+  spec.parameter_origins = config.mesh.parameters.origins;
   if (config.mesh.size) {
     spec.parameters["h"] = *config.mesh.size;
   }

@@ -153,13 +153,17 @@ TEST(MeshParameters, AreReadFromTheFileAndFromSet) {
   const FluidConfig config = read(yaml, {"mesh.parameters.box_x0=0.2"});
   EXPECT_EQ(config.mesh.parameters.values,
             (std::map<std::string, double>{{"box_x0", 0.2}, {"h_far", 0.04}}));
-  EXPECT_NE(config.mesh.parameters.origin.find("fluid.yaml:1:"), std::string::npos)
-      << config.mesh.parameters.origin;
-  EXPECT_NE(config.mesh.parameters.origin.find("mesh.parameters"), std::string::npos);
-  // Without the block there are none, and no origin.
+  // Each name is located where it was written: its value in the file, or its --set.
+  const auto& origins = config.mesh.parameters.origins;
+  ASSERT_EQ(origins.size(), 2u);
+  const std::string h_far_at = "/fluid.yaml:1:57: mesh.parameters.h_far";  // the value 0.04
+  EXPECT_TRUE(origins.at("h_far").ends_with(h_far_at)) << origins.at("h_far");
+  EXPECT_EQ(origins.at("box_x0"), "--set mesh.parameters.box_x0=0.2: mesh.parameters.box_x0");
+  // Without the block there are none, and no origins.
   std::string plain = kValid;
   plain.replace(plain.find("{file: square.msh}"), 18, "{file: scene.geo, size: 0.01}");
   EXPECT_TRUE(read(plain).mesh.parameters.values.empty());
+  EXPECT_TRUE(read(plain).mesh.parameters.origins.empty());
 }
 
 TEST(MeshParameters, RefuseTheMeshSizeAMshAndNonNumbers) {

@@ -190,11 +190,11 @@ TEST(GmshMesher, UnknownParameterNamesWhereItWasSet) {
   MeshSpec spec;
   spec.file = data_dir() / "rectangle_with_hole.geo";
   spec.parameters = {{"h", 0.1}, {"r_hole", 0.2}};
-  spec.parameters_origin = "fluid.yaml:3:9: mesh.parameters";
+  spec.parameter_origins = {{"r_hole", "fluid.yaml:3:21: mesh.parameters.r_hole"}};
   spec.output_dir = output_dir("hole_origin");
   expect_error([&] { load_mesh(spec); },
                {"parameter 'r_hole'", "it declares: Parameters/h, Parameters/r",
-                "it was set by fluid.yaml:3:9: mesh.parameters"});
+                "it was set by fluid.yaml:3:21: mesh.parameters.r_hole"});
 }
 
 TEST(GmshMesher, OptionsSetByOneGeoDoNotLeakIntoTheNext) {

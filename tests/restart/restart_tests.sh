@@ -234,7 +234,7 @@ fsi_stop)
     fail "no stop message from the fluid"
   grep -q "solid: stopped by SIGTERM after step [0-9]* .*last checkpoint: " "$out/run.log" ||
     fail "no stop message from the solid"
-  grep -q "^\[fsirun\] stopped by SIGTERM; to resume, run the same command with --restart $out/run" \
+  grep -q "^\[fsirun\] stopped by SIGTERM: each program names its last checkpoint above" \
     "$out/run.log" || fail "fsirun did not report the stop"
   grep -q "the job failed" "$out/run.log" && fail "fsirun called the stop a failure"
   f=$(ls "$out/run/checkpoints/"fluid_*.h5) s=$(ls "$out/run/checkpoints/"solid_*.h5)

@@ -124,5 +124,8 @@ const std::string& Block::path() const {
 std::string Block::location() const {
   return detail::block_location(*state_);
 }
+std::string Block::key_location(std::string_view key) const {
+  return detail::key_location(*state_, std::string(key));
+}
 
 }  // namespace fsi::common::config

@@ -18,11 +18,11 @@ GeoParameters read_geo_parameters(const config::Block& mesh, bool geo) {
   const std::vector<std::string> names = block->keys();
   mesh.check(geo || names.empty(), "parameters",
              "only applies to a .geo mesh.file (a .msh is read as it is)");
-  parameters.origin = block->location() + ": " + block->path();
   for (const std::string& name : names) {
     block->check(name != "h", name, "is the mesh size: set it with mesh.size");
     parameters.values[name] =
         block->get<double>(name).doc("a parameter the .geo declares").required();
+    parameters.origins[name] = block->key_location(name) + ": " + block->path() + "." + name;
   }
   return parameters;
 }

@@ -119,6 +119,11 @@ void gmsh_step(const GmshMeshingOptions& opts, const char* what, Step&& step) {
   FSI_CHECK(error.empty(), opts.geo.string() << ": Gmsh failed while " << what << ": " << error);
 }
 
+std::string origin_of(const GmshMeshingOptions& opts, const std::string& parameter) {
+  const auto it = opts.parameter_origins.find(parameter);
+  return it == opts.parameter_origins.end() ? std::string() : "; it was set by " + it->second;
+}
+
 void check_parameters(const GmshMeshingOptions& opts) {
   for (const auto& [parameter, value] : opts.parameters) {
     FSI_CHECK(declared_by_geo(onelab_name(parameter)),
@@ -127,9 +132,7 @@ void check_parameters(const GmshMeshingOptions& opts) {
                                 << "') is not declared by the .geo with DefineConstant "
                                    "(it declares: "
                                 << declared_parameters() << ")"
-                                << (opts.parameters_origin.empty()
-                                        ? std::string()
-                                        : "; it was set by " + opts.parameters_origin));
+                                << origin_of(opts, parameter));
   }
 }
 

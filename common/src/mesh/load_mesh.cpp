@@ -27,7 +27,7 @@ GmshMeshingOptions meshing_options(const MeshSpec& spec) {
   GmshMeshingOptions opts;
   opts.geo = spec.file;
   opts.parameters = spec.parameters;
-  opts.parameters_origin = spec.parameters_origin;
+  opts.parameter_origins = spec.parameter_origins;
   opts.order = spec.order;
   opts.output = mesh_file_for(spec);
   opts.binary = spec.binary;

@@ -35,4 +35,14 @@ bool first_rank_of_program() {
   return world_rank == first;
 }
 
+bool world_holds_other_programs() {
+  const char* sizes = std::getenv("OMPI_APP_CTX_NUM_PROCS");
+  if (sizes == nullptr)
+    return application_number() > 0;
+  std::istringstream in(sizes);
+  int blocks = 0;
+  for (int size = 0; in >> size;) ++blocks;
+  return blocks > 1;
+}
+
 }  // namespace fsi::common

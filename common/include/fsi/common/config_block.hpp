@@ -113,7 +113,8 @@ class Block {
 
   /// @brief Check that every key written in this block and in the blocks read beneath it was read;
   ///        otherwise throw an Error naming each unknown key with a "did you mean" suggestion.
-  ///        Call once on the root after the whole reader ran. No-op in document mode.
+  ///        Call once on the root after the whole reader ran (or on one block, to check only the
+  ///        keys beneath it, as fsi-statistics does). No-op in document mode.
   void finish() const;
 
   /// @brief True while a reader runs in document mode (values are placeholders).
@@ -125,6 +126,10 @@ class Block {
 
   /// @brief "file:line:column" of this block (or just "file" when the block is absent/empty).
   [[nodiscard]] std::string location() const;
+
+  /// @brief Where `key` of this block was written: "file:line:column" of its value, the
+  ///        "--set a.b=v" that wrote it, or this block's location when it is absent.
+  [[nodiscard]] std::string key_location(std::string_view key) const;
 
   /// @brief Internal: blocks are made by Document and by BlockKey/ListKey/VariantKey.
   explicit Block(std::shared_ptr<detail::BlockState> state, std::string condition = {});

@@ -29,8 +29,9 @@ namespace fsi::common {
 struct GmshMeshingOptions {
   std::filesystem::path geo;                 ///< the .geo file
   std::map<std::string, double> parameters;  ///< ONELAB name without "Parameters/" -> value
-  std::string parameters_origin;  ///< where the parameters were set ("fluid.yaml:5:3: mesh"),
-                                  ///< named in the error for an undeclared one; may be empty
+  /// parameter -> where it was set ("fluid.yaml:5:22: mesh.parameters.h_far"), named in the
+  /// error for an undeclared one; a parameter without an entry is named alone
+  std::map<std::string, std::string> parameter_origins;
   int order = 1;                  ///< 1 (tri3/tet4) or 2 (tri6/tet10)
   std::filesystem::path output;   ///< the .msh to write (format 4.1)
   bool binary = false;            ///< write binary .msh instead of ASCII
@@ -46,7 +47,7 @@ void generate_gmsh_mesh(const GmshMeshingOptions& opts);
 struct MeshSpec {
   std::filesystem::path file;                ///< .msh (read as is) or .geo (meshed first)
   std::map<std::string, double> parameters;  ///< .geo only: see GmshMeshingOptions::parameters
-  std::string parameters_origin;             ///< .geo only: see GmshMeshingOptions
+  std::map<std::string, std::string> parameter_origins;  ///< .geo only: see GmshMeshingOptions
   int order = 1;                             ///< .geo only: geometric order, 1 or 2
   std::filesystem::path output_dir;          ///< .geo only: where <stem>.msh is written
   bool binary = false;                       ///< .geo only: write the .msh in binary

@@ -19,7 +19,9 @@ namespace fsi::common {
 /// @brief A .geo's parameters as a config sets them.
 struct GeoParameters {
   std::map<std::string, double> values;  ///< .geo parameter name -> value
-  std::string origin;  ///< "fluid.yaml:7:3: mesh.parameters", for the mesher's errors
+  /// name -> where it was set ("fluid.yaml:7:22: mesh.parameters.h_far", or the --set that did),
+  /// for the mesher's errors
+  std::map<std::string, std::string> origins;
 };
 
 /// @brief Read `parameters` from the config block `mesh`. `geo`: whether mesh.file is a .geo (the

@@ -1,8 +1,10 @@
 #pragma once
-// Leaving a program whose partner has vanished (fsi::coupler::PartnerGone). MPI_Finalize would
-// wait for the dead partner's processes until mpirun ends the job, and MPI_Abort waits for
-// mpirun's answer, which a busy mpirun (odls_base_sigkill_timeout) gives late: neither is safe.
-// The outputs are closed already by the code that threw.
+// Leaving a program whose partner has vanished (fsi::coupler::PartnerGone), or whose partner
+// waits for it in a collective call of an MPMD job's shared world (fsi::coupler::
+// ErrorBeforeCoupling, or any error before a driver runs). MPI_Finalize would wait for the
+// partner's processes until mpirun ends the job, and MPI_Abort waits for mpirun's answer, which a
+// busy mpirun (odls_base_sigkill_timeout) gives late: neither is safe. The outputs are closed
+// already by the code that threw.
 #include <string_view>
 
 namespace fsi::common {

@@ -13,4 +13,9 @@ namespace fsi::common {
 /// rank 0 and any other on every rank (a repeated message beats a lost one).
 bool first_rank_of_program();
 
+/// @brief True when MPI_COMM_WORLD holds another program besides this one (an MPMD job), found
+/// without communication as above: more than one block in OMPI_APP_CTX_NUM_PROCS, or, without
+/// it, MPI_APPNUM > 0 (a first program cannot tell and says false).
+bool world_holds_other_programs();
+
 }  // namespace fsi::common
