@@ -223,14 +223,8 @@ int run_coupled_fluid(const common::cli::Options& cli,
     Configs configs = read_configs(cli);
     stage.transport = configs.coupled.transport.kind;
     coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
-    try {
-      return run_connected(me, configs, cli, command_line, stage);
-    } catch (const common::RunStopped&) {
-      throw;  // an agreed stop: the coupling has ended cleanly, the solid stops too
-    } catch (const std::exception& e) {
-      me.abort_partner(e.what());
-      throw;
-    }
+    return coupler::tell_partner_on_error(
+        me, [&] { return run_connected(me, configs, cli, command_line, stage); });
   });
 }
 

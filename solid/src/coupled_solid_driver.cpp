@@ -122,8 +122,8 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
   s.write(comm, run.path() / "solid-summary.yaml");
 }
 
-/// Everything after the connection. `stage.partner_listens` is set once the fluid can hear of an error
-/// (error_before_coupling.hpp).
+/// Everything after the connection. `stage.partner_listens` is set once the fluid can hear of an
+/// error (error_before_coupling.hpp).
 int run_connected(coupler::Participant& me, const Configs& c, const common::cli::Options& cli,
                   const std::vector<std::string>& command_line, coupler::CouplingStage& stage) {
   const MPI_Comm comm = me.comm();
@@ -243,14 +243,8 @@ int run_coupled_solid(const common::cli::Options& cli,
     const Configs configs = read_configs(cli);
     stage.transport = configs.coupled.transport.kind;
     coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
-    try {
-      return run_connected(me, configs, cli, command_line, stage);
-    } catch (const common::RunStopped&) {
-      throw;  // an agreed stop: the coupling has ended cleanly, the fluid stops too
-    } catch (const std::exception& e) {
-      me.abort_partner(e.what());
-      throw;
-    }
+    return coupler::tell_partner_on_error(
+        me, [&] { return run_connected(me, configs, cli, command_line, stage); });
   });
 }
 

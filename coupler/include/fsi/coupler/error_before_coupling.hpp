@@ -13,13 +13,16 @@
 // job and waits on the link, where ABORT is heard.
 //
 //   return coupler::run_coupled_program([&](coupler::CouplingStage& stage) {
-//     read the configs; stage.transport = ...; connect; ... stage.partner_listens = true;
-//     agree_time_step(...); ...
+//     read the configs; stage.transport = ...; Participant me(...);
+//     return coupler::tell_partner_on_error(me, [&] {
+//       ...; stage.partner_listens = true; agree_time_step(...); ...
+//     });
 //   });
 #include <optional>
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/run_guard.hpp"
+#include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 #include "fsi/coupler/settings.hpp"
 
@@ -35,6 +38,20 @@ struct CouplingStage {
   std::optional<TransportKind> transport;  ///< known once the config is read
   bool partner_listens = false;            ///< set right before the time-step agreement
 };
+
+/// @brief Run `body()` of a connected program; any exception it throws but an agreed stop is
+/// told to the partner first (Participant::abort_partner), then rethrown.
+template <class Body>
+int tell_partner_on_error(Participant& me, Body&& body) {
+  try {
+    return body();
+  } catch (const common::RunStopped&) {
+    throw;  // an agreed stop: the coupling has ended cleanly, the partner stops too
+  } catch (const std::exception& e) {
+    me.abort_partner(e.what());
+    throw;
+  }
+}
 
 /// @brief Run a coupled program's body; an Error it throws before `stage.partner_listens` is set
 /// leaves as ErrorBeforeCoupling (unless the transport is known to share no world).
