@@ -226,7 +226,10 @@ fsi_stop)
   [ -n "$pid" ] || { cat "$out/run.log"; fail "no $extra process to signal"; }
   start=$(date +%s.%N)
   kill -TERM "$pid"
-  wait_status run 10 || { kill -KILL "$pid"; fail "still running 10 s after SIGTERM"; }
+  # On failure end the whole job (fsirun, mpirun and the ranks all name the run directory), so
+  # that no rank of it outlives the test.
+  wait_status run 10 ||
+    { pkill -KILL -f -- "--output $out/run( |\$)"; fail "still running 10 s after SIGTERM"; }
   took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
   cat "$out/run.log"
   [ "$(cat "$out/run.status")" = 143 ] || fail "exit status $(cat "$out/run.status"), expected 143"
