@@ -229,8 +229,10 @@ void FluidCoupling::locate(const std::vector<detail::NodeBlock>& blocks) {
     }
   }
   // Ascending global id: the order of spreading sums, so results do not depend on arrival order.
-  std::sort(incoming.begin(), incoming.end(),
-            [](const Incoming& a, const Incoming& b) { return a.id < b.id; });
+  // (A solid sends the same ids every step, usually ascending already: check before sorting.)
+  const auto by_id = [](const Incoming& a, const Incoming& b) { return a.id < b.id; };
+  if (!std::is_sorted(incoming.begin(), incoming.end(), by_id))
+    std::sort(incoming.begin(), incoming.end(), by_id);
   bool ids_ok = true;
   std::string id_error;
   for (std::size_t i = 0; i < incoming.size() && ids_ok; ++i) {

@@ -98,34 +98,36 @@ bool PointLocator::inside(const std::array<double, 4>& l) const {
   return true;
 }
 
-std::int32_t PointLocator::walk(std::int32_t start, const double* x) const {
+NodeLocation PointLocator::walk(std::int32_t start, const double* x) const {
   std::int32_t c = start;
   for (int step = 0; step < max_walk_steps; ++step) {
     const auto l = owned_barycentric(c, x);
     if (inside(l))
-      return c;
+      return {c, l};
     const int exit =
         static_cast<int>(std::min_element(l.begin(), l.begin() + dim_ + 1) - l.begin());
     c = neighbours_[static_cast<std::size_t>(c) * (dim_ + 1) + exit];
     if (c < 0)
-      return -1;  // left the owned cells: the bins decide
+      return {};  // left the owned cells: the bins decide
   }
-  return -1;
+  return {};
 }
 
-std::int32_t PointLocator::search_bins(const double* x) const {
+NodeLocation PointLocator::search_bins(const double* x) const {
   const auto [begin, end] = bins_.candidates(x);
   for (const std::int32_t* c = begin; c != end; ++c) {
-    if (inside(owned_barycentric(*c, x)))
-      return *c;
+    const auto l = owned_barycentric(*c, x);
+    if (inside(l))
+      return {*c, l};
   }
-  return -1;
+  return {};
 }
 
-NodeLocation PointLocator::apply_ownership_rule(std::int32_t c, const double* x) const {
-  NodeLocation best{c, owned_barycentric(c, x)};
+NodeLocation PointLocator::apply_ownership_rule(const NodeLocation& found, const double* x) const {
+  NodeLocation best = found;
   if (min_coordinate(best.weights) > tie_margin_)
     return best;
+  const std::int32_t c = found.cell;
   std::int64_t best_global = mesh_.global_cell[c];
   bool best_is_ghost = false;
   const std::int32_t* nodes = mesh_.local.cell(c);
@@ -154,20 +156,23 @@ NodeLocation PointLocator::apply_ownership_rule(std::int32_t c, const double* x)
 }
 
 NodeLocation PointLocator::locate(std::int64_t id, const double* x, LocatorCounters& counters) {
-  Cached& cached = cache_[id];
-  std::int32_t c = -1;
+  FSI_ASSERT(id >= 0, "point locator: node id " << id);
+  if (static_cast<std::size_t>(id) >= cache_.size())
+    cache_.resize(static_cast<std::size_t>(id) + 1);
+  Cached& cached = cache_[static_cast<std::size_t>(id)];
+  NodeLocation found;
   if (cached.cell >= 0 &&
       distance(dim_, x, cached.x.data()) <= settings_.relocate_distance * diameter_[cached.cell]) {
     ++counters.walks;
-    c = walk(cached.cell, x);
+    found = walk(cached.cell, x);
   }
-  if (c < 0) {
+  if (found.cell < 0) {
     ++counters.bin_searches;
-    c = search_bins(x);
+    found = search_bins(x);
   }
-  cached.cell = c;
+  cached.cell = found.cell;
   std::copy_n(x, dim_, cached.x.begin());
-  return c < 0 ? NodeLocation{} : apply_ownership_rule(c, x);
+  return found.cell < 0 ? NodeLocation{} : apply_ownership_rule(found, x);
 }
 
 NearestCell PointLocator::nearest(const double* x, double max_distance) const {

@@ -13,7 +13,6 @@
 // bit-identical coordinates, so exactly one rank claims each node inside the mesh.
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "cell_bins.hpp"
@@ -75,9 +74,11 @@ class PointLocator {
   std::array<double, 4> ghost_barycentric(std::int32_t g, const double* x) const;
   bool inside(const std::array<double, 4>& l) const;
   double min_coordinate(const std::array<double, 4>& l) const;
-  std::int32_t walk(std::int32_t start, const double* x) const;
-  std::int32_t search_bins(const double* x) const;
-  NodeLocation apply_ownership_rule(std::int32_t c, const double* x) const;
+  // The searches return the containing owned cell with its barycentric coordinates (computed
+  // once: the ownership rule reuses them), or cell -1.
+  NodeLocation walk(std::int32_t start, const double* x) const;
+  NodeLocation search_bins(const double* x) const;
+  NodeLocation apply_ownership_rule(const NodeLocation& found, const double* x) const;
 
   struct Cached {
     std::int32_t cell = -1;
@@ -95,7 +96,8 @@ class PointLocator {
   common::Adjacency node_cells_;          ///< local node -> local cells
   std::vector<double> diameter_;          ///< per owned cell
   double max_diameter_ = 0;
-  std::unordered_map<std::int64_t, Cached> cache_;
+  // Indexed by the node's global index: FluidCoupling has checked 0 <= id < the solid's count.
+  std::vector<Cached> cache_;
 };
 
 }  // namespace fsi::coupler::detail
