@@ -8,6 +8,7 @@
 #   * the fluid's Runge-Kutta tableau,
 #   * where the solid meets the fluid (solid coupling.points: nodes, the seed's scheme, or
 #     quadrature, degree 6, solid/coupling_points.hpp),
+#   * the fluid .geo's other parameters (fluid mesh.parameters, e.g. the far field h_far),
 # and writes one CSV row per run (the six tip quantities, their errors against Turek & Hron 2006,
 # the largest of the six errors, dt, steps, wall time) into docs/fsi3-speed-accuracy.csv, and a
 # PNG of the largest error against wall time into docs/fsi3-speed-accuracy.png (gnuplot).
@@ -24,7 +25,8 @@ csv=${FSI_CSV:-$root/docs/fsi3-speed-accuracy.csv}
 png=${FSI_PNG:-${csv%.csv}.png}
 mkdir -p "$out"
 
-# name  fluid_h  solid_h  safety  scheme  [points: nodes (default) | quadrature]
+# name  fluid_h  solid_h  safety  scheme  [points: nodes (default) | quadrature  [mesh parameters]]
+# mesh parameters: fluid.geo's DefineConstants as name=value;name=value ("-" or absent: none).
 # Forward Euler is left out: in FSI3 its estimated stable step (1.6e-5 s at 10 mm, 6 m/s: the
 # non-dissipative EMAC convection leaves it only the viscous damping) is below the solid's critical
 # step. Heun's is above it, so Heun runs at the solid's step with two projections instead of three.
@@ -37,7 +39,8 @@ h10-s0.4-ssp_rk3 0.01 0.005 0.4 ssp_rk3
 h5-solid5-s0.8-ssp_rk3 0.005 0.005 0.8 ssp_rk3
 h5-q7.5-s0.8-heun 0.005 0.0075 0.8 heun quadrature
 h7.5-q11.25-s0.8-heun 0.0075 0.01125 0.8 heun quadrature
-h10-q15-s0.8-heun 0.01 0.015 0.8 heun quadrature"
+h10-q15-s0.8-heun 0.01 0.015 0.8 heun quadrature
+h5-q7.5-far10-s0.8-heun 0.005 0.0075 0.8 heun quadrature h_far=0.01"
 runs=${FSI_SWEEP:-$default_runs}
 
 value() { awk -v k="$1:" '$1 == k { gsub(/"/, "", $2); print $2 }' "$2"; }
@@ -45,14 +48,19 @@ keys=(tip_x_mean tip_x_amplitude tip_x_frequency tip_y_mean tip_y_amplitude tip_
 
 header="name,fluid_h_m,solid_h_m,safety,scheme,dt_s,steps,fluid_nodes,solid_nodes,wall_time_s"
 for k in "${keys[@]}"; do header+=",$k,${k}_error"; done
-header+=",max_abs_error,date,command,coupling_points"
+header+=",max_abs_error,date,command,coupling_points,fluid_mesh_parameters"
 rows=()
-while read -r name fh sh safety scheme points; do
+while read -r name fh sh safety scheme points parameters; do
   [ -n "$name" ] || continue
   points=${points:-nodes}
+  parameters=${parameters:--}
   dir=$out/$name
   extra=(--set solid.coupling.points="$points")
   [ "$points" = quadrature ] && extra+=(--set solid.coupling.quadrature_degree=6)
+  if [ "$parameters" != - ]; then
+    IFS=';' read -r -a assignments <<< "$parameters"
+    for a in "${assignments[@]}"; do extra+=(--set "fluid.mesh.parameters.$a"); done
+  fi
   cmd="build/bin/fsirun turek-hron-fsi3 --set fluid.mesh.size=$fh --set solid.mesh.size=$sh"
   cmd+=" --set solid.coupling.safety=$safety --set fluid.time.scheme=$scheme ${extra[*]} --no-plot"
   if ! grep -qs "^wall_time_s:" "$dir/summary.yaml"; then
@@ -70,7 +78,7 @@ while read -r name fh sh safety scheme points; do
     row+=",$(value "$k" "$s"),$e"
     worst=$(awk -v a="$worst" -v b="${e:-nan}" 'BEGIN { b = (b < 0) ? -b : b; print (b > a) ? b : a }')
   done
-  rows+=("$row,$worst,$(date -u +%F),$cmd,$points")
+  rows+=("$row,$worst,$(date -u -r "$s" +%F),$cmd,$points,$parameters")  # the date of the run
 done <<< "$runs"
 
 { echo "$header"; printf '%s\n' "${rows[@]}"; } > "$csv"

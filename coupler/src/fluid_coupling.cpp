@@ -9,10 +9,10 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/halo_exchange.hpp"
 #include "fsi/common/mpi_utils.hpp"
+#include "fsi/coupler/partner_notice.hpp"
 #include "ghost_cells.hpp"
 #include "handshake.hpp"
 #include "link.hpp"
-#include "partner_notice.hpp"
 #include "point_locator.hpp"
 #include "protocol.hpp"
 #include "unowned_nodes.hpp"
@@ -168,7 +168,7 @@ std::int64_t FluidCoupling::num_solid_nodes() const {
 }
 
 bool FluidCoupling::receive() {
-  return detail::notify_partner_on_error(participant_, [&] {
+  return tell_partner_on_error(participant_, Teller::first_rank, [&] {
     State& s = *state_;
     FSI_CHECK(!finalized_ && !solid_finalized_, "FluidCoupling::receive after the coupling ended");
     FSI_CHECK(!s.have_step, "FluidCoupling::receive called twice in step "
@@ -372,7 +372,7 @@ void FluidCoupling::send_velocities(std::span<const double> velocity, StepContro
 }
 
 void FluidCoupling::finalize() {
-  detail::notify_partner_on_error(participant_, [&] {
+  tell_partner_on_error(participant_, Teller::first_rank, [&] {
     State& s = *state_;
     FSI_CHECK(!finalized_, "FluidCoupling::finalize called twice");
     FSI_CHECK(!s.have_step, "FluidCoupling::finalize between receive() and send_velocities()");

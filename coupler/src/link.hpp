@@ -10,16 +10,10 @@
 
 #include "byte_buffer.hpp"
 #include "fsi/common/error.hpp"
+#include "fsi/coupler/partner_gone.hpp"  // PartnerStopped, thrown on ABORT
 #include "fsi/coupler/settings.hpp"
 
 namespace fsi::coupler::detail {
-
-/// @brief The error thrown when the partner sent ABORT: the partner already knows, so it is not
-/// told again (an echo would only be a stale message on the link).
-class PartnerStopped : public common::Error {
- public:
-  using common::Error::Error;
-};
 
 /// @brief One received message.
 struct Message {

@@ -7,9 +7,9 @@
 #include "collective.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
+#include "fsi/coupler/partner_notice.hpp"
 #include "handshake.hpp"
 #include "link.hpp"
-#include "partner_notice.hpp"
 #include "protocol.hpp"
 
 namespace fsi::coupler {
@@ -188,7 +188,7 @@ void SolidCoupling::send(std::span<const double> positions, std::span<const doub
 }
 
 void SolidCoupling::receive_velocities(std::span<double> velocities) {
-  detail::notify_partner_on_error(participant_, [&] {
+  tell_partner_on_error(participant_, Teller::first_rank, [&] {
     State& s = *state_;
     const std::size_t m = s.ids.size();
     FSI_CHECK(s.sent, "SolidCoupling::receive_velocities without a send() in step " << step_);
@@ -233,7 +233,7 @@ void SolidCoupling::receive_velocities(std::span<double> velocities) {
 }
 
 void SolidCoupling::finalize(StepControl control) {
-  detail::notify_partner_on_error(participant_, [&] {
+  tell_partner_on_error(participant_, Teller::first_rank, [&] {
     State& s = *state_;
     FSI_CHECK(!s.finalized, "SolidCoupling::finalize called twice");
     FSI_CHECK(!s.sent, "SolidCoupling::finalize between send() and receive_velocities()");

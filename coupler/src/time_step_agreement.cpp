@@ -30,8 +30,7 @@ AgreedTimeStep agree_time_step(const TimeStepProposal& mine, TransportKind trans
   FSI_ASSERT(!mine.fixed || (*mine.fixed > 0.0 && std::isfinite(*mine.fixed)),
              "fixed dt " << *mine.fixed);
   std::array<double, 8> v = mine.packed(check);
-  const bool shared_world = transport == TransportKind::mpmd || transport == TransportKind::split;
-  if (shared_world) {
+  if (shares_world(transport)) {
     MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN,
                   MPI_COMM_WORLD);
   } else {

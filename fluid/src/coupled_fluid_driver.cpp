@@ -19,6 +19,7 @@
 #include "fsi/common/run_guard.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
+#include "fsi/coupler/partner_notice.hpp"
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 #include "fsi/fluid/coupled_time_step.hpp"
 #include "fsi/fluid/fluid_checkpoint.hpp"
@@ -47,15 +48,10 @@ Configs read_configs(const common::cli::Options& cli) {
 
 common::Mesh load_fluid_mesh(const FluidConfig& config, const common::RunDirectory& run,
                              MPI_Comm comm) {
-  common::MeshSpec spec;
-  spec.file = config.mesh.file;
-  spec.parameters = config.mesh.parameters.values;
-  spec.parameter_origins = config.mesh.parameters.origins;
-  if (config.mesh.size)
-    spec.parameters["h"] = *config.mesh.size;
-  spec.order = 1;
-  spec.output_dir = run.path();
-  return common::load_mesh(spec, comm);
+  return common::load_mesh(
+      common::config_mesh_spec(config.mesh.file, config.mesh.size, config.mesh.parameters,
+                               /*order=*/1, run.path()),
+      comm);
 }
 
 /// The fluid's proposal: the tableau's stable step for the expected flow speed (time_step_limit).
@@ -223,8 +219,9 @@ int run_coupled_fluid(const common::cli::Options& cli,
     Configs configs = read_configs(cli);
     stage.transport = configs.coupled.transport.kind;
     coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
-    return coupler::tell_partner_on_error(
-        me, [&] { return run_connected(me, configs, cli, command_line, stage); });
+    return coupler::tell_partner_on_error(me, coupler::Teller::every_rank, [&] {
+      return run_connected(me, configs, cli, command_line, stage);
+    });
   });
 }
 

@@ -108,14 +108,10 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   common::DistributedMesh mesh;
   {
     common::ScopedTimer t(timers, "mesh");
-    common::MeshSpec spec;
-    spec.file = config.mesh.file;
-    spec.parameters = config.mesh.parameters.values;
-    spec.parameter_origins = config.mesh.parameters.origins;
-    if (config.mesh.size)
-      spec.parameters["h"] = *config.mesh.size;
-    spec.output_dir = run.path();
-    const common::Mesh global = common::load_mesh(spec, comm);
+    const common::Mesh global = common::load_mesh(
+        common::config_mesh_spec(config.mesh.file, config.mesh.size, config.mesh.parameters,
+                                 /*order=*/1, run.path()),
+        comm);
     // Every rank holds the whole mesh here, so every rank throws the same error (collective).
     common::check_cell_orientation(global);
     mesh = common::distribute(global, comm);

@@ -21,6 +21,7 @@
 #include "fsi/common/summary_writer.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
+#include "fsi/coupler/partner_notice.hpp"
 #include "fsi/solid/coupled_critical_step.hpp"
 #include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/coupled_time_step.hpp"
@@ -54,15 +55,10 @@ Configs read_configs(const common::cli::Options& cli) {
 
 common::Mesh load_solid_mesh(const SolidConfig& config, const common::RunDirectory& run,
                              MPI_Comm comm) {
-  common::MeshSpec spec;
-  spec.file = config.mesh.file;
-  spec.parameters = config.mesh.parameters.values;
-  spec.parameter_origins = config.mesh.parameters.origins;
-  if (config.mesh.size)
-    spec.parameters["h"] = *config.mesh.size;
-  spec.order = 2;
-  spec.output_dir = run.path();
-  return common::load_mesh(spec, comm);
+  return common::load_mesh(
+      common::config_mesh_spec(config.mesh.file, config.mesh.size, config.mesh.parameters,
+                               /*order=*/2, run.path()),
+      comm);
 }
 
 /// What both programs must agree on, compared in the handshake (the fluid sets the same keys).
@@ -243,8 +239,9 @@ int run_coupled_solid(const common::cli::Options& cli,
     const Configs configs = read_configs(cli);
     stage.transport = configs.coupled.transport.kind;
     coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
-    return coupler::tell_partner_on_error(
-        me, [&] { return run_connected(me, configs, cli, command_line, stage); });
+    return coupler::tell_partner_on_error(me, coupler::Teller::every_rank, [&] {
+      return run_connected(me, configs, cli, command_line, stage);
+    });
   });
 }
 

@@ -221,16 +221,10 @@ fsi::common::Mesh load_solid_mesh(const SolidConfig& config,
                                   const fsi::common::RunDirectory& run_dir, MPI_Comm comm,
                                   fsi::common::Timers& timers) {
   ScopedTimer t(timers, "mesh");
-  fsi::common::MeshSpec spec;
-  spec.file = config.mesh.file;
-  spec.parameters = config.mesh.parameters.values;
-  spec.parameter_origins = config.mesh.parameters.origins;
-  if (config.mesh.size) {
-    spec.parameters["h"] = *config.mesh.size;
-  }
-  spec.order = 2;
-  spec.output_dir = run_dir.path();
-  return fsi::common::load_mesh(spec, comm);
+  return fsi::common::load_mesh(
+      fsi::common::config_mesh_spec(config.mesh.file, config.mesh.size, config.mesh.parameters,
+                                    /*order=*/2, run_dir.path()),
+      comm);
 }
 
 /// The run's bookkeeping keys, then summary.yaml (rank 0). @note Collective over run.comm.

@@ -7,6 +7,7 @@ fsi_add_gtest(NAME config_resolved_and_reference SOURCES test_config_resolved_an
               LIBS fsi_common_config LABELS unit)
 fsi_add_gtest(NAME config_cli SOURCES test_cli.cpp LIBS fsi_common_config LABELS unit)
 fsi_add_gtest(NAME stderr_line SOURCES test_stderr_line.cpp LIBS fsi_common_util LABELS unit)
+fsi_add_gtest(NAME program_exit SOURCES test_program_exit.cpp LIBS fsi_common_util LABELS unit)
 fsi_add_mpi_gtest(NAME config_progress SOURCES test_progress.cpp LIBS fsi_common_config RANKS 1
                   LABELS unit)
 fsi_add_mpi_gtest(NAME config_timer SOURCES test_timer.cpp LIBS fsi_common_config RANKS 1 2

@@ -27,4 +27,18 @@ GeoParameters read_geo_parameters(const config::Block& mesh, bool geo) {
   return parameters;
 }
 
+MeshSpec config_mesh_spec(const std::filesystem::path& file, std::optional<double> size,
+                          const GeoParameters& parameters, int order,
+                          const std::filesystem::path& output_dir) {
+  MeshSpec spec;
+  spec.file = file;
+  spec.parameters = parameters.values;
+  spec.parameter_origins = parameters.origins;
+  if (size)
+    spec.parameters["h"] = *size;  // read_geo_parameters refuses an `h` of its own
+  spec.order = order;
+  spec.output_dir = output_dir;
+  return spec;
+}
+
 }  // namespace fsi::common

@@ -9,10 +9,13 @@
 // copying the scene. The names are free (the .geo decides them), so they are checked where they
 // are used: the mesher refuses a name the .geo does not declare, naming the ones it does and this
 // block's place in the config (gmsh_mesher.hpp).
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "fsi/common/config_block.hpp"
+#include "fsi/common/gmsh_mesher.hpp"
 
 namespace fsi::common {
 
@@ -27,5 +30,12 @@ struct GeoParameters {
 /// @brief Read `parameters` from the config block `mesh`. `geo`: whether mesh.file is a .geo (the
 /// block is an error otherwise). `h` is refused: it is mesh.size.
 GeoParameters read_geo_parameters(const config::Block& mesh, bool geo);
+
+/// @brief The MeshSpec of a program's config `mesh` block: `file`, its .geo `parameters`
+/// (mesh.parameters) and h = `size` (mesh.size) when given, meshed at geometric `order` into
+/// `output_dir` (the run directory).
+MeshSpec config_mesh_spec(const std::filesystem::path& file, std::optional<double> size,
+                          const GeoParameters& parameters, int order,
+                          const std::filesystem::path& output_dir);
 
 }  // namespace fsi::common

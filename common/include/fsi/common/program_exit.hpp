@@ -9,9 +9,12 @@
 
 namespace fsi::common {
 
-/// @brief Report "<program>: error: <message>" on stderr when `speak` (the rank that speaks for
-/// the program), flush stdout and end the process with status 1 at once (std::_Exit).
+/// @brief Report "<program>: error: <message>" on stderr, flush stdout and end the process with
+/// status 1 at once (std::_Exit). `first_rank`: the rank that speaks for the program
+/// (first_rank_of_program()). Any other rank waits 3 s first and then reports the error with its
+/// world rank: a collective error is so reported once (mpirun ends this process when the first
+/// rank leaves), and an error of this rank alone is not lost.
 [[noreturn]] void exit_without_finalize(std::string_view program, std::string_view message,
-                                        bool speak);
+                                        bool first_rank);
 
 }  // namespace fsi::common

@@ -14,7 +14,7 @@
 //
 //   return coupler::run_coupled_program([&](coupler::CouplingStage& stage) {
 //     read the configs; stage.transport = ...; Participant me(...);
-//     return coupler::tell_partner_on_error(me, [&] {
+//     return coupler::tell_partner_on_error(me, coupler::Teller::every_rank, [&] {
 //       ...; stage.partner_listens = true; agree_time_step(...); ...
 //     });
 //   });
@@ -22,7 +22,6 @@
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/run_guard.hpp"
-#include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 #include "fsi/coupler/settings.hpp"
 
@@ -39,20 +38,6 @@ struct CouplingStage {
   bool partner_listens = false;            ///< set right before the time-step agreement
 };
 
-/// @brief Run `body()` of a connected program; any exception it throws but an agreed stop is
-/// told to the partner first (Participant::abort_partner), then rethrown.
-template <class Body>
-int tell_partner_on_error(Participant& me, Body&& body) {
-  try {
-    return body();
-  } catch (const common::RunStopped&) {
-    throw;  // an agreed stop: the coupling has ended cleanly, the partner stops too
-  } catch (const std::exception& e) {
-    me.abort_partner(e.what());
-    throw;
-  }
-}
-
 /// @brief Run a coupled program's body; an Error it throws before `stage.partner_listens` is set
 /// leaves as ErrorBeforeCoupling (unless the transport is known to share no world).
 template <class Body>
@@ -65,8 +50,9 @@ int run_coupled_program(Body&& body) {
   } catch (const PartnerGone&) {
     throw;
   } catch (const common::Error& e) {
-    const bool shared_world = !stage.transport || *stage.transport == TransportKind::mpmd ||
-                              *stage.transport == TransportKind::split;
+    // An unknown transport (the config did not read) is taken as a shared world: the partner
+    // may be waiting in it.
+    const bool shared_world = !stage.transport || shares_world(*stage.transport);
     if (stage.partner_listens || !shared_world)
       throw;
     throw ErrorBeforeCoupling(e.what());

@@ -26,6 +26,13 @@ enum class TransportKind {
   socket,    ///< TCP, one connection per (fluid rank, solid rank) pair; the solid needs no MPI
 };
 
+/// @brief Whether the two programs share MPI_COMM_WORLD (mpmd and split: one job). Then a
+/// program waiting in a collective call of that world cannot hear the partner's errors through
+/// the link (error_before_coupling.hpp, time_step_agreement.hpp).
+constexpr bool shares_world(TransportKind kind) {
+  return kind == TransportKind::mpmd || kind == TransportKind::split;
+}
+
 /// @brief "mpmd", "split", "mpi-port" or "socket" (the spelling used in configs).
 const char* transport_kind_name(TransportKind kind);
 
