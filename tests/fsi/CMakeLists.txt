@@ -34,6 +34,8 @@ set(_fsi_program_cases
     "fsi_regression.np2|FsiRegression.TipAfter500StepsOnTwoFluidRanks|regression,coupling"
     "fsi_regression.quadrature_np1|FsiRegression.QuadraturePointCouplingTipAfter500StepsOnOneFluidRank|regression,coupling"
     "fsi_regression.quadrature_np2|FsiRegression.QuadraturePointCouplingTipAfter500StepsOnTwoFluidRanks|regression,coupling"
+    "fsi_symmetry.nodes|FsiSymmetry.MirroredMeshesGiveTheMirroredMotionWithNodalCoupling|regression,coupling"
+    "fsi_symmetry.quadrature|FsiSymmetry.MirroredMeshesGiveTheMirroredMotionWithQuadratureCoupling|regression,coupling"
     "fsi_stability.dt_above_critical|FsiStability.StepAboveTheCriticalStepIsRefusedBeforeTheFirstStep|coupling"
     "fsi_stability.dt_above_critical_unchecked|FsiStability.UncheckedStepAboveTheCriticalStepStopsWithADiagnosisNotNaN|coupling"
     "fsi_stability.soft_flag|FsiStability.TenTimesSofterFlagRunsWithTheAutomaticStep|coupling"

@@ -146,6 +146,197 @@ TEST(FsiRegression, QuadraturePointCouplingTipAfter500StepsOnTwoFluidRanks) {
   expect_reference_tip(2, "quadrature");
 }
 
+// --- Mirror symmetry: the mirrored meshes give the mirrored motion ---------------------------
+//
+// The scheme has no preferred side: reflected about the channel's mid-line y = H/2, every
+// operator (EMAC convection, viscous term, projection, interpolation, spreading, the solid's
+// stress) maps the solution to the reflected one. So fsi-tiny on its meshes reflected node by node
+// (y -> H - y, each cell's node order reversed to keep it counter-clockwise) must move the tip as
+// (x, -y) and turn the forces into (drag, -lift). This catches what a regression reference cannot:
+// a bias with a fixed sign in y (a one-sided tie-break in the point search, an off-centre inflow
+// profile, a sign slip in one component) that the reference would have recorded as correct. On
+// FSI3 at 7.5 mm the mirrored meshes give the tip's mean y to 0.1 % of its negative at t = 5.5 s
+// (docs/validation.md, "The mean of uy and the mesh").
+
+/// Reflect a Gmsh 4.1 ASCII mesh about y = H/2: node y -> H - y, and tri3 / tri6 / line2 / line3
+/// node orders reversed. Entity bounding boxes and points are reflected too.
+std::string mirrored_msh(const fs::path& file, double H) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::ostringstream out;
+  out.precision(17);
+  auto fields = [](const std::string& line) {
+    std::istringstream is(line);
+    return std::vector<std::string>(std::istream_iterator<std::string>(is), {});
+  };
+  auto join = [](const std::vector<std::string>& f) {
+    std::string s;
+    for (const auto& x : f) s += x + " ";
+    return s;
+  };
+  auto reflect = [&](const std::string& y) {
+    std::ostringstream os;
+    os.precision(17);
+    os << H - std::stod(y);
+    return os.str();
+  };
+  std::size_t i = 0;
+  auto next = [&] { return lines.at(i++); };
+  while (i < lines.size()) {
+    const std::string line = next();
+    out << line << "\n";
+    if (line == "$Entities") {
+      const std::string counts = next();
+      out << counts << "\n";
+      const auto n = fields(counts);
+      const int points = std::stoi(n[0]);
+      const int others = std::stoi(n[1]) + std::stoi(n[2]) + std::stoi(n[3]);
+      for (int k = 0; k < points; ++k) {
+        auto f = fields(next());
+        f[2] = reflect(f[2]);
+        out << join(f) << "\n";
+      }
+      for (int k = 0; k < others; ++k) {
+        auto f = fields(next());
+        const std::string min_y = reflect(f[5]), max_y = reflect(f[2]);
+        f[2] = min_y;
+        f[5] = max_y;
+        out << join(f) << "\n";
+      }
+    } else if (line == "$Nodes") {
+      const std::string header = next();
+      out << header << "\n";
+      const int blocks = std::stoi(fields(header)[0]);
+      for (int b = 0; b < blocks; ++b) {
+        const std::string block = next();
+        out << block << "\n";
+        const auto f = fields(block);
+        EXPECT_EQ(f[2], "0") << "parametric nodes in " << file;
+        const int n = std::stoi(f[3]);
+        for (int k = 0; k < n; ++k) out << next() << "\n";  // the tags
+        for (int k = 0; k < n; ++k) {
+          auto xyz = fields(next());
+          xyz[1] = reflect(xyz[1]);
+          out << join(xyz) << "\n";
+        }
+      }
+    } else if (line == "$Elements") {
+      const std::string header = next();
+      out << header << "\n";
+      const int blocks = std::stoi(fields(header)[0]);
+      for (int b = 0; b < blocks; ++b) {
+        const std::string block = next();
+        out << block << "\n";
+        const int type = std::stoi(fields(block)[2]);
+        const int n = std::stoi(fields(block)[3]);
+        for (int k = 0; k < n; ++k) {
+          const auto f = fields(next());  // tag, then the nodes
+          std::vector<std::string> r;
+          if (type == 2)  // tri3
+            r = {f[0], f[1], f[3], f[2]};
+          else if (type == 9)  // tri6: v0 v1 v2 e01 e12 e20 -> v0 v2 v1 e20 e12 e01
+            r = {f[0], f[1], f[3], f[2], f[6], f[5], f[4]};
+          else if (type == 1)  // line2
+            r = {f[0], f[2], f[1]};
+          else if (type == 8)  // line3: v0 v1 mid
+            r = {f[0], f[2], f[1], f[3]};
+          else if (type == 15)  // point
+            r = f;
+          else
+            ADD_FAILURE() << "element type " << type << " in " << file;
+          out << join(r) << "\n";
+        }
+      }
+    }
+  }
+  return out.str();
+}
+
+/// A scene's config with its `mesh:` block's file replaced by `msh` (and the .geo's size dropped),
+/// and every text `from` replaced by `to`.
+std::string with_mesh_file(const fs::path& yaml, const std::string& msh, const std::string& from,
+                           const std::string& to) {
+  std::ifstream in(yaml);
+  std::ostringstream out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("  file: ", 0) == 0) {
+      out << "  file: " << msh << "\n";
+      continue;
+    }
+    if (line.rfind("  size: ", 0) == 0)
+      continue;
+    if (!from.empty()) {
+      for (auto at = line.find(from); at != std::string::npos; at = line.find(from, at + to.size()))
+        line.replace(at, from.size(), to);
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
+void expect_mirrored_motion(const std::string& points) {
+  constexpr double H = 0.41;  // the channel's height (configs/turek-hron-fsi3/fluid.geo)
+  const std::vector<std::string> args{"--set", "time.dt=2e-5",
+                                      "--set", "time.end_time=0.01",
+                                      "--set", "solid.coupling.points=" + points};
+  const ProgramRun original = fsirun("mirror_" + points + "_original", args);
+  ASSERT_EQ(original.status, 0) << original.output;
+
+  // The mirrored scene: the original run's meshes reflected, the tip point A (0.6, 0.2) with them.
+  const fs::path scene = original.dir.parent_path() / ("mirror_" + points + "_scene");
+  fs::remove_all(scene);
+  fs::create_directories(scene);
+  const fs::path tiny = env_path("FSI_SOURCE_DIR") / "configs" / "fsi-tiny";
+  for (const char* program : {"fluid", "solid"}) {
+    const std::string msh = std::string(program) + ".msh";
+    std::ofstream(scene / msh) << mirrored_msh(original.dir / msh, H);
+    const bool solid = std::string(program) == "solid";
+    std::ofstream(scene / (std::string(program) + ".yaml"))
+        << with_mesh_file(tiny / (std::string(program) + ".yaml"), msh,
+                          solid ? "x: [0.6, 0.2]" : "", solid ? "x: [0.6, 0.21]" : "");
+  }
+  const ProgramRun mirrored = fsirun("mirror_" + points + "_mirrored", args, scene.string());
+  ASSERT_EQ(mirrored.status, 0) << mirrored.output;
+
+  // Tolerance: the mirrored run does the same arithmetic but for the order of the sums over each
+  // cell's nodes, which changes last bits: measured 2e-14 of the displacement's size (tip) and
+  // 3e-14 (forces) after 500 steps. 1e-9 (the regression's, above) leaves room for other
+  // compilers, while tip_y itself is 7e-3 of the displacement at step 500, so a one-sided bias of
+  // a millionth of it is caught.
+  const auto a = fsi::fluid::read_qoi_table(original.dir / "solid-qoi.csv");
+  const auto b = fsi::fluid::read_qoi_table(mirrored.dir / "solid-qoi.csv");
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_GT(a.rows(), 10u);
+  double largest_y = 0;
+  for (std::size_t r = 0; r < a.rows(); ++r) {
+    const double ax = a.column("tip_x")[r], ay = a.column("tip_y")[r];
+    const double scale = std::hypot(ax, ay);
+    largest_y = std::max(largest_y, std::abs(ay));
+    EXPECT_NEAR(b.column("tip_x")[r], ax, 1e-9 * scale) << "row " << r;
+    EXPECT_NEAR(b.column("tip_y")[r], -ay, 1e-9 * scale) << "row " << r;
+  }
+  // The check has teeth only if the flag moves sideways at all in 500 steps.
+  EXPECT_GT(largest_y, 1e-3 * std::abs(a.column("tip_x").back())) << "tip_y stays ~0";
+
+  const auto fa = fsi::fluid::read_qoi_table(original.dir / "qoi.csv");
+  const auto fb = fsi::fluid::read_qoi_table(mirrored.dir / "qoi.csv");
+  ASSERT_EQ(fa.rows(), fb.rows());
+  for (std::size_t r = 0; r < fa.rows(); ++r) {
+    const double drag = fa.column("drag")[r], lift = fa.column("lift")[r];
+    const double scale = std::hypot(drag, lift);
+    EXPECT_NEAR(fb.column("drag")[r], drag, 1e-9 * scale + 1e-12) << "row " << r;
+    EXPECT_NEAR(fb.column("lift")[r], -lift, 1e-9 * scale + 1e-12) << "row " << r;
+  }
+}
+
+TEST(FsiSymmetry, MirroredMeshesGiveTheMirroredMotionWithNodalCoupling) {
+  expect_mirrored_motion("nodes");
+}
+TEST(FsiSymmetry, MirroredMeshesGiveTheMirroredMotionWithQuadratureCoupling) {
+  expect_mirrored_motion("quadrature");
+}
+
 // --- Stability at the extremes
 // --------------------------------------------------------------------
 
