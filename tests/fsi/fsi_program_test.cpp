@@ -183,13 +183,16 @@ std::string mirrored_msh(const fs::path& file, double H) {
   };
   std::size_t i = 0;
   auto next = [&] { return lines.at(i++); };
+  auto copy = [&] {  // the next line, written unchanged: its fields
+    const std::string line = next();
+    out << line << "\n";
+    return fields(line);
+  };
   while (i < lines.size()) {
     const std::string line = next();
     out << line << "\n";
     if (line == "$Entities") {
-      const std::string counts = next();
-      out << counts << "\n";
-      const auto n = fields(counts);
+      const auto n = copy();
       const int points = std::stoi(n[0]);
       const int others = std::stoi(n[1]) + std::stoi(n[2]) + std::stoi(n[3]);
       for (int k = 0; k < points; ++k) {
@@ -205,13 +208,9 @@ std::string mirrored_msh(const fs::path& file, double H) {
         out << join(f) << "\n";
       }
     } else if (line == "$Nodes") {
-      const std::string header = next();
-      out << header << "\n";
-      const int blocks = std::stoi(fields(header)[0]);
+      const int blocks = std::stoi(copy()[0]);
       for (int b = 0; b < blocks; ++b) {
-        const std::string block = next();
-        out << block << "\n";
-        const auto f = fields(block);
+        const auto f = copy();
         EXPECT_EQ(f[2], "0") << "parametric nodes in " << file;
         const int n = std::stoi(f[3]);
         for (int k = 0; k < n; ++k) out << next() << "\n";  // the tags
@@ -222,14 +221,11 @@ std::string mirrored_msh(const fs::path& file, double H) {
         }
       }
     } else if (line == "$Elements") {
-      const std::string header = next();
-      out << header << "\n";
-      const int blocks = std::stoi(fields(header)[0]);
+      const int blocks = std::stoi(copy()[0]);
       for (int b = 0; b < blocks; ++b) {
-        const std::string block = next();
-        out << block << "\n";
-        const int type = std::stoi(fields(block)[2]);
-        const int n = std::stoi(fields(block)[3]);
+        const auto block = copy();
+        const int type = std::stoi(block[2]);
+        const int n = std::stoi(block[3]);
         for (int k = 0; k < n; ++k) {
           const auto f = fields(next());  // tag, then the nodes
           std::vector<std::string> r;
