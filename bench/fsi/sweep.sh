@@ -15,7 +15,8 @@
 #
 #   bench/fsi/sweep.sh > sweep.log 2>&1 &        # hours on 2 cores: the 5 mm runs dominate
 #
-# A run whose directory already holds a completed summary.yaml is not repeated (delete it to redo).
+# A run whose directory already holds a completed summary.yaml is not repeated (delete it to redo):
+# runs are known by name alone, so give a row a new name when you change its settings.
 # Environment: FSI_BUILD (default build), FSI_SWEEP (override the list of runs, see below).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -59,7 +60,9 @@ while read -r name fh sh safety scheme points parameters; do
   [ "$points" = quadrature ] && extra+=(--set solid.coupling.quadrature_degree=6)
   if [ "$parameters" != - ]; then
     IFS=';' read -r -a assignments <<< "$parameters"
-    for a in "${assignments[@]}"; do extra+=(--set "fluid.mesh.parameters.$a"); done
+    for a in "${assignments[@]}"; do
+      if [ -n "$a" ]; then extra+=(--set "fluid.mesh.parameters.$a"); fi
+    done
   fi
   cmd="build/bin/fsirun turek-hron-fsi3 --set fluid.mesh.size=$fh --set solid.mesh.size=$sh"
   cmd+=" --set solid.coupling.safety=$safety --set fluid.time.scheme=$scheme ${extra[*]} --no-plot"

@@ -43,8 +43,9 @@ detail::Link& Participant::link() {
 
 void Participant::abort_partner(const std::string& message) noexcept {
   try {
-    if (!link_)
+    if (!link_ || told_partner_)
       return;
+    told_partner_ = true;
     const detail::Abort abort{side_, static_cast<std::uint32_t>(common::comm_rank(comm_)), message};
     for (int r = 0; r < link_->remote_size(); ++r) {
       link_->send(r, detail::tag_abort, detail::encode_abort(abort));

@@ -81,7 +81,8 @@ int run_program(const char* program, int argc, char** argv,
     // as long as mpirun is busy ending the dead partner (odls_base_sigkill_timeout).
     int program_rank = 0;
     MPI_Comm_rank(participant ? participant->comm() : MPI_COMM_WORLD, &program_rank);
-    common::exit_without_finalize(program, e.what(), program_rank == 0);
+    common::exit_without_finalize(program, e.what(), program_rank == 0,
+                                  common::ErrorScope::collective);
   } catch (const common::Error& e) {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -56,16 +56,19 @@ int main(int argc, char** argv) {
   } catch (const fsi::coupler::ErrorBeforeCoupling& e) {
     // The partner waits for this program in a collective call and cannot hear of the error: leave
     // without MPI_Finalize, so that mpirun ends it too (error_before_coupling.hpp).
-    fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program());
+    fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program(),
+                                       fsi::common::ErrorScope::maybe_local);
   } catch (const fsi::coupler::PartnerGone& e) {
     // The partner's processes have vanished: report and leave without MPI_Finalize, which would
     // wait for them until mpirun ends the job (partner_gone.hpp). Outputs are closed already.
-    fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program());
+    fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program(),
+                                       fsi::common::ErrorScope::collective);
   } catch (const fsi::common::Error& e) {
     // Before a driver runs (the command line, a config that does not parse) the partner of an
     // MPMD job waits for this program while connecting: leave as error_before_coupling.hpp says.
     if (!driver_started && fsi::common::world_holds_other_programs())
-      fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program());
+      fsi::common::exit_without_finalize("fluid", e.what(), fsi::common::first_rank_of_program(),
+                                         fsi::common::ErrorScope::maybe_local);
     // User errors are raised on every rank alike (collective checks): rank 0 reports.
     if (fsi::common::first_rank_of_program())
       fsi::common::write_stderr_line("fluid", std::string("error: ") + e.what());

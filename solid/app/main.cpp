@@ -67,16 +67,19 @@ int main(int argc, char** argv) {
   } catch (const fsi::coupler::ErrorBeforeCoupling& e) {
     // The partner waits for this program in a collective call and cannot hear of the error: leave
     // without MPI_Finalize, so that mpirun ends it too (error_before_coupling.hpp).
-    fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program());
+    fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program(),
+                                       fsi::common::ErrorScope::maybe_local);
   } catch (const fsi::coupler::PartnerGone& e) {
     // The partner's processes have vanished: report and leave without MPI_Finalize, which would
     // wait for them until mpirun ends the job (partner_gone.hpp). Outputs are closed already.
-    fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program());
+    fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program(),
+                                       fsi::common::ErrorScope::collective);
   } catch (const fsi::common::Error& e) {
     // Before a driver runs (the command line, a config that does not parse) the partner of an
     // MPMD job waits for this program while connecting: leave as error_before_coupling.hpp says.
     if (!driver_started && fsi::common::world_holds_other_programs())
-      fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program());
+      fsi::common::exit_without_finalize("solid", e.what(), fsi::common::first_rank_of_program(),
+                                         fsi::common::ErrorScope::maybe_local);
     // User errors and failed steps are raised on every rank alike (the solid is replicated).
     // In a coupled run the solid's first rank is not world rank 0 (program_rank.hpp).
     if (fsi::common::first_rank_of_program())

@@ -162,8 +162,10 @@ TEST(FsiRegression, QuadraturePointCouplingTipAfter500StepsOnTwoFluidRanks) {
 /// node orders reversed. Entity bounding boxes and points are reflected too.
 std::string mirrored_msh(const fs::path& file, double H) {
   std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << "cannot read " << file;
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
+  EXPECT_FALSE(lines.empty()) << file << " is empty";
   std::ostringstream out;
   out.precision(17);
   auto fields = [](const std::string& line) {
@@ -250,11 +252,12 @@ std::string mirrored_msh(const fs::path& file, double H) {
 }
 
 /// A scene's config with its `mesh:` block's file replaced by `msh` (and the .geo's size dropped),
-/// and every text `from` replaced by `to`.
+/// and the text `from` replaced by `to` (it must occur).
 std::string with_mesh_file(const fs::path& yaml, const std::string& msh, const std::string& from,
                            const std::string& to) {
   std::ifstream in(yaml);
   std::ostringstream out;
+  int replaced = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("  file: ", 0) == 0) {
       out << "  file: " << msh << "\n";
@@ -263,11 +266,15 @@ std::string with_mesh_file(const fs::path& yaml, const std::string& msh, const s
     if (line.rfind("  size: ", 0) == 0)
       continue;
     if (!from.empty()) {
-      for (auto at = line.find(from); at != std::string::npos; at = line.find(from, at + to.size()))
+      for (auto at = line.find(from); at != std::string::npos;
+           at = line.find(from, at + to.size())) {
         line.replace(at, from.size(), to);
+        ++replaced;
+      }
     }
     out << line << "\n";
   }
+  EXPECT_TRUE(from.empty() || replaced > 0) << "'" << from << "' is not in " << yaml;
   return out.str();
 }
 
@@ -297,17 +304,18 @@ void expect_mirrored_motion(const std::string& points) {
 
   // Tolerance: the mirrored run does the same arithmetic but for the order of the sums over each
   // cell's nodes, which changes last bits: measured 2e-14 of the displacement's size (tip) and
-  // 3e-14 (forces) after 500 steps. 1e-9 (the regression's, above) leaves room for other
-  // compilers, while tip_y itself is 7e-3 of the displacement at step 500, so a one-sided bias of
-  // a millionth of it is caught.
+  // 3e-14 (forces) after 500 steps, relative to each row's own size. 1e-9 (the regression's, above)
+  // leaves room for other compilers, while tip_y itself is 7e-3 of the displacement at step 500, so
+  // a one-sided bias of a millionth of it is caught.
   const auto a = fsi::fluid::read_qoi_table(original.dir / "solid-qoi.csv");
   const auto b = fsi::fluid::read_qoi_table(mirrored.dir / "solid-qoi.csv");
   ASSERT_EQ(a.rows(), b.rows());
   ASSERT_GT(a.rows(), 10u);
-  double largest_y = 0;
+  double largest_y = 0, scale = 0;  // the run's largest displacement: early rows are ~0
+  for (std::size_t r = 0; r < a.rows(); ++r)
+    scale = std::max(scale, std::hypot(a.column("tip_x")[r], a.column("tip_y")[r]));
   for (std::size_t r = 0; r < a.rows(); ++r) {
     const double ax = a.column("tip_x")[r], ay = a.column("tip_y")[r];
-    const double scale = std::hypot(ax, ay);
     largest_y = std::max(largest_y, std::abs(ay));
     EXPECT_NEAR(b.column("tip_x")[r], ax, 1e-9 * scale) << "row " << r;
     EXPECT_NEAR(b.column("tip_y")[r], -ay, 1e-9 * scale) << "row " << r;
@@ -318,11 +326,13 @@ void expect_mirrored_motion(const std::string& points) {
   const auto fa = fsi::fluid::read_qoi_table(original.dir / "qoi.csv");
   const auto fb = fsi::fluid::read_qoi_table(mirrored.dir / "qoi.csv");
   ASSERT_EQ(fa.rows(), fb.rows());
+  double force_scale = 0;
+  for (std::size_t r = 0; r < fa.rows(); ++r)
+    force_scale = std::max(force_scale, std::hypot(fa.column("drag")[r], fa.column("lift")[r]));
   for (std::size_t r = 0; r < fa.rows(); ++r) {
     const double drag = fa.column("drag")[r], lift = fa.column("lift")[r];
-    const double scale = std::hypot(drag, lift);
-    EXPECT_NEAR(fb.column("drag")[r], drag, 1e-9 * scale + 1e-12) << "row " << r;
-    EXPECT_NEAR(fb.column("lift")[r], -lift, 1e-9 * scale + 1e-12) << "row " << r;
+    EXPECT_NEAR(fb.column("drag")[r], drag, 1e-9 * force_scale) << "row " << r;
+    EXPECT_NEAR(fb.column("lift")[r], -lift, 1e-9 * force_scale) << "row " << r;
   }
 }
 

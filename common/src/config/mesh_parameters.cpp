@@ -1,5 +1,7 @@
 #include "fsi/common/mesh_parameters.hpp"
 
+#include "fsi/common/gmsh_mesher.hpp"
+
 namespace fsi::common {
 
 GeoParameters read_geo_parameters(const config::Block& mesh, bool geo) {

@@ -13,9 +13,11 @@
 
 namespace fsi::common {
 
-void exit_without_finalize(std::string_view program, std::string_view message, bool first_rank) {
+void exit_without_finalize(std::string_view program, std::string_view message, bool first_rank,
+                           ErrorScope scope) {
   std::string line = "error: " + std::string(message);
-  if (!first_rank) {
+  const bool speak = first_rank || scope == ErrorScope::maybe_local;
+  if (!first_rank && scope == ErrorScope::maybe_local) {
     // The error may be this rank's alone while the first rank waits in a collective call, and
     // then nobody else would report it. When it is collective instead, the first rank reports it
     // and leaves within this pause, and mpirun ends this process before it repeats the message.
@@ -28,7 +30,8 @@ void exit_without_finalize(std::string_view program, std::string_view message, b
       line = "error on world rank " + std::to_string(world_rank) + ": " + std::string(message);
     }
   }
-  write_stderr_line(program, line);
+  if (speak)
+    write_stderr_line(program, line);
   std::cout.flush();
   std::fflush(stdout);
   std::fflush(stderr);

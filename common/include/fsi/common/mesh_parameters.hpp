@@ -15,9 +15,10 @@
 #include <string>
 
 #include "fsi/common/config_block.hpp"
-#include "fsi/common/gmsh_mesher.hpp"
 
 namespace fsi::common {
+
+struct MeshSpec;  // gmsh_mesher.hpp: include it to use config_mesh_spec's result
 
 /// @brief A .geo's parameters as a config sets them.
 struct GeoParameters {

@@ -9,12 +9,23 @@
 
 namespace fsi::common {
 
-/// @brief Report "<program>: error: <message>" on stderr, flush stdout and end the process with
-/// status 1 at once (std::_Exit). `first_rank`: the rank that speaks for the program
-/// (first_rank_of_program()). Any other rank waits 3 s first and then reports the error with its
-/// world rank: a collective error is so reported once (mpirun ends this process when the first
-/// rank leaves), and an error of this rank alone is not lost.
+/// @brief Whether every rank of the program has the error.
+enum class ErrorScope {
+  /// thrown on every rank alike (a partner that is gone): the first rank reports it, the others
+  /// leave silently at once
+  collective,
+  /// may be one rank's alone (an error before the coupling, ErrorBeforeCoupling): the first rank
+  /// reports it at once; any other rank waits 3 s, then reports it with its world rank. If the
+  /// error is collective, the first rank has left by then and mpirun has ended this process
+  /// (nothing handles SIGTERM before the time-step agreement), so it is reported once; if it is
+  /// this rank's alone, it is not lost.
+  maybe_local,
+};
+
+/// @brief Report "<program>: error: <message>" on stderr as `scope` says, flush stdout and end the
+/// process with status 1 (std::_Exit). `first_rank`: the rank that speaks for the program
+/// (first_rank_of_program()).
 [[noreturn]] void exit_without_finalize(std::string_view program, std::string_view message,
-                                        bool first_rank);
+                                        bool first_rank, ErrorScope scope);
 
 }  // namespace fsi::common

@@ -59,7 +59,9 @@ class Participant {
   ///
   /// Sends the protocol's ABORT message (docs/coupling-protocol.md) to every partner rank and waits
   /// at most about one second for the sends to leave. Never throws; safe to call from main()'s
-  /// catch block on any subset of ranks, also when the link is already broken.
+  /// catch block on any subset of ranks, also when the link is already broken. Sends once per
+  /// rank: a later call (an error passing through a second handler on its way out) does nothing,
+  /// so the partner never finds a stale ABORT behind the one it reported.
   void abort_partner(const std::string& message) noexcept;
 
   /// @brief The message link to the partner (used by FluidCoupling / SolidCoupling).
@@ -70,6 +72,7 @@ class Participant {
   Side side_;
   TransportSettings transport_;
   std::unique_ptr<detail::Link> link_;
+  bool told_partner_ = false;  ///< abort_partner has sent its ABORT
 };
 
 }  // namespace fsi::coupler
