@@ -141,7 +141,7 @@ FluidCoupling::FluidCoupling(Participant& participant, const common::Distributed
   for (int r = 0; r < link.remote_size(); ++r) s.solid_ranks.push_back(r);
 
   s.ghosts = detail::exchange_ghost_cells(mesh, s.comm);
-  s.locator = std::make_unique<detail::PointLocator>(mesh, s.ghosts, s.location);
+  s.locator = std::make_unique<detail::PointLocator>(mesh, s.ghosts, s.location, s.num_solid);
   s.halo = std::make_unique<common::HaloExchange>(mesh.halo);
 
   const std::vector<double> box = routing_box(*s.locator, s.dim, s.location);

@@ -44,7 +44,7 @@ double distance(int dim, const double* a, const double* b) {
 }
 
 PointLocator::PointLocator(const common::DistributedMesh& mesh, const GhostCells& ghosts,
-                           const LocationSettings& settings)
+                           const LocationSettings& settings, std::int64_t num_points)
     : mesh_(mesh),
       ghosts_(ghosts),
       settings_(settings),
@@ -56,7 +56,9 @@ PointLocator::PointLocator(const common::DistributedMesh& mesh, const GhostCells
       tie_margin_(1e-6 + 1e3 * settings.barycentric_tolerance),
       bins_(mesh.local, mesh.num_owned_cells),
       neighbours_(face_neighbours(mesh.local, mesh.num_owned_cells)),
-      node_cells_(common::node_to_cells(mesh.local)) {
+      node_cells_(common::node_to_cells(mesh.local)),
+      cache_(static_cast<std::size_t>(num_points)) {
+  FSI_ASSERT(num_points >= 0, "point locator: " << num_points << " points");
   diameter_.resize(static_cast<std::size_t>(num_cells_));
   for (std::int32_t c = 0; c < num_cells_; ++c) {
     double h = 0;
@@ -156,9 +158,8 @@ NodeLocation PointLocator::apply_ownership_rule(const NodeLocation& found, const
 }
 
 NodeLocation PointLocator::locate(std::int64_t id, const double* x, LocatorCounters& counters) {
-  FSI_ASSERT(id >= 0, "point locator: node id " << id);
-  if (static_cast<std::size_t>(id) >= cache_.size())
-    cache_.resize(static_cast<std::size_t>(id) + 1);
+  FSI_ASSERT(id >= 0 && static_cast<std::size_t>(id) < cache_.size(),
+             "point locator: node id " << id << " of " << cache_.size());
   Cached& cached = cache_[static_cast<std::size_t>(id)];
   NodeLocation found;
   if (cached.cell >= 0 &&

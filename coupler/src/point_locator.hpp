@@ -55,11 +55,13 @@ ClosestPoint closest_point_in_simplex(int dim, const double* const* v, const dou
 
 class PointLocator {
  public:
-  /// mesh and ghosts must outlive the locator.
+  /// mesh and ghosts must outlive the locator. `num_points`: how many points will be located, by
+  /// global index 0 .. num_points - 1 (the solid's node count from the handshake).
   PointLocator(const common::DistributedMesh& mesh, const GhostCells& ghosts,
-               const LocationSettings& settings);
+               const LocationSettings& settings, std::int64_t num_points);
 
-  /// @brief Locate the node with global index id at x; the cell is -1 unless this rank owns it.
+  /// @brief Locate the node with global index id (0 <= id < num_points) at x; the cell is -1
+  /// unless this rank owns it.
   NodeLocation locate(std::int64_t id, const double* x, LocatorCounters& counters);
 
   /// @brief The owned cell nearest to x within max_distance (see LocationSettings::outside).
@@ -96,7 +98,8 @@ class PointLocator {
   common::Adjacency node_cells_;          ///< local node -> local cells
   std::vector<double> diameter_;          ///< per owned cell
   double max_diameter_ = 0;
-  // Indexed by the node's global index: FluidCoupling has checked 0 <= id < the solid's count.
+  // Indexed by the node's global index, sized once: FluidCoupling has checked 0 <= id < the
+  // solid's count.
   std::vector<Cached> cache_;
 };
 

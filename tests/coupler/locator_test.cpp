@@ -45,8 +45,8 @@ Located locate_everywhere(int dim, int n, const std::vector<double>& x, int pass
   const common::Mesh global = fsi::coupler::tools::box_mesh(dim, {n, n, n}, {0, 0, 0}, {1, 1, 1});
   const common::DistributedMesh mesh = common::distribute(global, MPI_COMM_WORLD);
   const GhostCells ghosts = exchange_ghost_cells(mesh, MPI_COMM_WORLD);
-  PointLocator locator(mesh, ghosts, LocationSettings{});
   const std::size_t count = x.size() / dim;
+  PointLocator locator(mesh, ghosts, LocationSettings{}, static_cast<std::int64_t>(count));
   Located r;
   r.owners.assign(count, 0);
   r.residual.assign(count, 0.0);
@@ -111,7 +111,7 @@ TEST(Locator, NearestCellOfAPointJustOutside) {
   const common::Mesh global = fsi::coupler::tools::box_mesh(2, {4, 4, 1}, {0, 0, 0}, {1, 1, 1});
   const common::DistributedMesh mesh = common::distribute(global, MPI_COMM_WORLD);
   const GhostCells ghosts = exchange_ghost_cells(mesh, MPI_COMM_WORLD);
-  PointLocator locator(mesh, ghosts, LocationSettings{});
+  PointLocator locator(mesh, ghosts, LocationSettings{}, /*num_points=*/0);
   const double x[2] = {1.0 + 1e-3, 0.3};
   const NearestCell near = locator.nearest(x, 1e-2);
   double best = near.location.cell >= 0 ? near.distance : 1e300;
