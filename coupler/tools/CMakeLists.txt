@@ -1,6 +1,6 @@
 # Coupler tools: a structured box mesher (tests, benchmark), the fake programs used by the
 # program-level coupling tests, a solid without MPI that speaks the TCP protocol from
-# docs/coupling-protocol.md alone, and the coupling benchmark.
+# docs/coupling-protocol.md alone, the coupling benchmark and a mesh mirror.
 add_library(fsi_coupler_tools STATIC box_mesh.cpp)
 target_include_directories(fsi_coupler_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsi_coupler_tools PUBLIC fsi_common_mesh)
@@ -12,6 +12,9 @@ foreach(program fakefluid fakesolid solid-prescribed coupling-bench)
     target_link_libraries(${program} PRIVATE fsi::coupler fsi_coupler_tools yaml-cpp)
   endif()
 endforeach()
+
+# The exact mirror image of a 2D .msh (the mirror-symmetry test, bench/fsi/mirror.sh): plain C++.
+add_executable(mirror-msh mirror_msh.cpp)
 
 # Written against the protocol document only: no MPI, no fsi library.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nompi_solid.cpp)

@@ -27,7 +27,7 @@ add_executable(fsi_program_test fsi_program_test.cpp)
 target_link_libraries(fsi_program_test PRIVATE fsi::fluid GTest::gtest GTest::gtest_main)
 set_target_properties(fsi_program_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 if(TARGET fluid AND TARGET solid)
-  add_dependencies(fsi_program_test fluid solid fsi-statistics)
+  add_dependencies(fsi_program_test fluid solid fsi-statistics mirror-msh)
 endif()
 set(_fsi_program_cases
     "fsi_regression.np1|FsiRegression.TipAfter500StepsOnOneFluidRank|regression,coupling"

@@ -156,100 +156,8 @@ TEST(FsiRegression, QuadraturePointCouplingTipAfter500StepsOnTwoFluidRanks) {
 // a bias with a fixed sign in y (a one-sided tie-break in the point search, an off-centre inflow
 // profile, a sign slip in one component) that the reference would have recorded as correct. On
 // FSI3 at 7.5 mm the mirrored meshes give the tip's mean y to 0.1 % of its negative at t = 5.5 s
-// (docs/validation.md, "The mean of uy and the mesh").
-
-/// Reflect a Gmsh 4.1 ASCII mesh about y = H/2: node y -> H - y, and tri3 / tri6 / line2 / line3
-/// node orders reversed. Entity bounding boxes and points are reflected too.
-std::string mirrored_msh(const fs::path& file, double H) {
-  std::ifstream in(file);
-  EXPECT_TRUE(in.good()) << "cannot read " << file;
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  EXPECT_FALSE(lines.empty()) << file << " is empty";
-  std::ostringstream out;
-  out.precision(17);
-  auto fields = [](const std::string& line) {
-    std::istringstream is(line);
-    return std::vector<std::string>(std::istream_iterator<std::string>(is), {});
-  };
-  auto join = [](const std::vector<std::string>& f) {
-    std::string s;
-    for (const auto& x : f) s += x + " ";
-    return s;
-  };
-  auto reflect = [&](const std::string& y) {
-    std::ostringstream os;
-    os.precision(17);
-    os << H - std::stod(y);
-    return os.str();
-  };
-  std::size_t i = 0;
-  auto next = [&] { return lines.at(i++); };
-  auto copy = [&] {  // the next line, written unchanged: its fields
-    const std::string line = next();
-    out << line << "\n";
-    return fields(line);
-  };
-  while (i < lines.size()) {
-    const std::string line = next();
-    out << line << "\n";
-    if (line == "$Entities") {
-      const auto n = copy();
-      const int points = std::stoi(n[0]);
-      const int others = std::stoi(n[1]) + std::stoi(n[2]) + std::stoi(n[3]);
-      for (int k = 0; k < points; ++k) {
-        auto f = fields(next());
-        f[2] = reflect(f[2]);
-        out << join(f) << "\n";
-      }
-      for (int k = 0; k < others; ++k) {
-        auto f = fields(next());
-        const std::string min_y = reflect(f[5]), max_y = reflect(f[2]);
-        f[2] = min_y;
-        f[5] = max_y;
-        out << join(f) << "\n";
-      }
-    } else if (line == "$Nodes") {
-      const int blocks = std::stoi(copy()[0]);
-      for (int b = 0; b < blocks; ++b) {
-        const auto f = copy();
-        EXPECT_EQ(f[2], "0") << "parametric nodes in " << file;
-        const int n = std::stoi(f[3]);
-        for (int k = 0; k < n; ++k) out << next() << "\n";  // the tags
-        for (int k = 0; k < n; ++k) {
-          auto xyz = fields(next());
-          xyz[1] = reflect(xyz[1]);
-          out << join(xyz) << "\n";
-        }
-      }
-    } else if (line == "$Elements") {
-      const int blocks = std::stoi(copy()[0]);
-      for (int b = 0; b < blocks; ++b) {
-        const auto block = copy();
-        const int type = std::stoi(block[2]);
-        const int n = std::stoi(block[3]);
-        for (int k = 0; k < n; ++k) {
-          const auto f = fields(next());  // tag, then the nodes
-          std::vector<std::string> r;
-          if (type == 2)  // tri3
-            r = {f[0], f[1], f[3], f[2]};
-          else if (type == 9)  // tri6: v0 v1 v2 e01 e12 e20 -> v0 v2 v1 e20 e12 e01
-            r = {f[0], f[1], f[3], f[2], f[6], f[5], f[4]};
-          else if (type == 1)  // line2
-            r = {f[0], f[2], f[1]};
-          else if (type == 8)  // line3: v0 v1 mid
-            r = {f[0], f[2], f[1], f[3]};
-          else if (type == 15)  // point
-            r = f;
-          else
-            ADD_FAILURE() << "element type " << type << " in " << file;
-          out << join(r) << "\n";
-        }
-      }
-    }
-  }
-  return out.str();
-}
+// (docs/validation.md, "The mean of uy and the mesh"). The reflection: build/bin/mirror-msh
+// (coupler/tools/mirror_msh.cpp).
 
 /// A scene's config with its `mesh:` block's file replaced by `msh` (and the .geo's size dropped),
 /// and the text `from` replaced by `to` (it must occur).
@@ -293,7 +201,11 @@ void expect_mirrored_motion(const std::string& points) {
   const fs::path tiny = env_path("FSI_SOURCE_DIR") / "configs" / "fsi-tiny";
   for (const char* program : {"fluid", "solid"}) {
     const std::string msh = std::string(program) + ".msh";
-    std::ofstream(scene / msh) << mirrored_msh(original.dir / msh, H);
+    std::ostringstream mirror;  // build/bin/mirror-msh IN OUT H
+    mirror << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "mirror-msh").string() << "' '"
+           << (original.dir / msh).string() << "' '" << (scene / msh).string() << "' " << H;
+    const ProgramRun reflect = run_command(mirror.str());
+    ASSERT_EQ(reflect.status, 0) << reflect.output;
     const bool solid = std::string(program) == "solid";
     std::ofstream(scene / (std::string(program) + ".yaml"))
         << with_mesh_file(tiny / (std::string(program) + ".yaml"), msh,
