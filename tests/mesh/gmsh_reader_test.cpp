@@ -205,6 +205,15 @@ TEST(GmshReader, FacetTypeMustMatchCells) {
                {"curve 1 (physical group 'bottom')", "type 8 (3-node line)", "expected type 1"});
 }
 
+// Found by fuzzing: triangles on an entity of dimension 5 made the mesh 5-dimensional, and the
+// coordinate copy read 5 numbers per node from a buffer of 3.
+TEST(GmshReader, EntityDimensionMustMatchTheElementType) {
+  std::string text = replaced(square_msh, "2 1 2 2\n3 1 2 10", "5 1 2 2\n3 1 2 10");
+  expect_error([&] { parse_gmsh(text, "square.msh"); },
+               {"square.msh:", "3-node triangles on an entity of dimension 5",
+                "expected 2, the dimension of its element type"});
+}
+
 TEST(GmshReader, MissingFile) {
   expect_error([] { read_gmsh("/nonexistent/dir/mesh.msh"); },
                {"/nonexistent/dir/mesh.msh", "cannot open"});

@@ -165,6 +165,14 @@ void parse_elements(MshCursor& in, MshContents& out) {
     if (!element_type_info(block.type, info)) {
       in.fail("unknown element type " + std::to_string(block.type));
     }
+    // The entity's dimension is the file's word, the type's is fixed: a block that disagrees (a
+    // tetrahedron on a "4-dimensional" entity, found by fuzzing) would set the mesh's dimension,
+    // and with it every coordinate index, from a number nothing else checks.
+    if (block.entity_dim != info.dim) {
+      in.fail("element block of " + std::string(info.name) + "s on an entity of dimension " +
+              std::to_string(block.entity_dim) + " (expected " + std::to_string(info.dim) +
+              ", the dimension of its element type)");
+    }
     block.nodes_per_element = info.num_nodes;
     const std::uint64_t n = in.read_size("number of elements in the block");
     block.nodes.reserve(std::min<std::uint64_t>(n * info.num_nodes, in.remaining()));
