@@ -31,7 +31,7 @@ quantities:
     - {name: back, x: [0.25, 0.2]}
   pressure_difference: [front, back]
   analysis: {type: steady}
-  references:        # John & Matthies (2001) / Nabh (1998), shared/reference/dfg_cylinder.yaml
+  references:        # John & Matthies 2001 / Nabh 1998 (docs/references.md)
     - {key: drag_coefficient, value: 5.57953523384}
     - {key: lift_coefficient, value: 0.010618948146}
     - {key: pressure_difference, value: 0.11752016697}

@@ -31,7 +31,7 @@ quantities:
     - {name: back, x: [0.25, 0.2]}
   pressure_difference: [front, back]
   analysis: {type: periodic, signal: lift_coefficient, periods: 3, tolerance: 0.005}
-  references:        # midpoints of the 1996 intervals (shared/reference/dfg_cylinder.yaml)
+  references:        # midpoints of the Schäfer & Turek 1996 intervals (docs/references.md)
     - {key: drag_coefficient_max, value: 3.23}
     - {key: lift_coefficient_max, value: 1.00}
     - {key: strouhal, value: 0.300}

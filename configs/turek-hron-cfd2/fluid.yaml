@@ -27,6 +27,6 @@ quantities:
   forces:
     - {name: body, boundaries: [cylinder, flag]}
   analysis: {type: steady}
-  references:        # Turek & Hron 2006, shared/reference/turek_hron.yaml (CFD2)
+  references:        # Turek & Hron 2006, CFD2 (docs/references.md)
     - {key: drag, value: 136.7}
     - {key: lift, value: 10.53}

@@ -29,7 +29,7 @@ quantities:
   forces:
     - {name: body, boundaries: [cylinder, flag]}
   analysis: {type: periodic, signal: lift, periods: 3, tolerance: 0.005}
-  references:        # Turek & Hron 2006, shared/reference/turek_hron.yaml (CFD3)
+  references:        # Turek & Hron 2006, CFD3 (docs/references.md)
     - {key: drag_mean, value: 439.45}
     - {key: drag_amplitude, value: 5.6183}
     - {key: lift_mean, value: -11.893}

@@ -8,7 +8,7 @@
 SetFactory("OpenCASCADE");
 DefineConstant[ h = {0.002, Name "Parameters/h"} ];
 // The near wake at 2 h: the flag's lift amplitude in CFD3 at h = 2 mm is +4.8 % with the wake at
-// 4 h, +3.6 % at 3 h and +1.5 % at 2 h (docs/validation.md, the wake study).
+// 4 h, +3.6 % at 3 h and +1.5 % at 2 h (docs/validation.md, section "Turek-Hron CFD3").
 DefineConstant[ h_wake = {2 * h, Name "Parameters/h_wake"} ];
 DefineConstant[ h_far = {12 * h, Name "Parameters/h_far"} ];
 DefineConstant[ growth = {0.1, Name "Parameters/growth"} ];

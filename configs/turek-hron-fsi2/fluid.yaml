@@ -1,6 +1,6 @@
 # Turek-Hron FSI2, fluid side (README.md): Re = 100, rho_f = 1000 kg/m^3, nu_f = 1e-3 m^2/s, mean
 # inflow 1 m/s (parabolic, peak 1.5 m/s) ramped up over 2 s as Turek & Hron do. The immersed method
-# (seed Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut out.
+# (Oks et al. 2022, Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut out.
 # Validation resolution: 5 mm near the flag (mesh.size), the solid 1.5x as coarse (solid.yaml).
 mesh:
   file: fluid.geo
@@ -25,7 +25,7 @@ coupling:
   transport: {kind: mpmd}
   flow_speed: 3.0  # m/s: twice the inflow peak, for the convective limit (the solid sets dt)
   body_boundaries: [cylinder]   # drag and lift: cylinder (its reaction) + flag (solid side)
-  reference:       # Turek & Hron 2006 (shared/reference/turek_hron.yaml, FSI2)
+  reference:       # Turek & Hron 2006, FSI2 (docs/references.md)
     tip_x_mean: -14.58e-3
     tip_x_amplitude: 12.44e-3
     tip_x_frequency: 3.8

@@ -1,6 +1,6 @@
 # Turek-Hron FSI3, fluid side (README.md): Re = 200, rho_f = 1000 kg/m^3, nu_f = 1e-3 m^2/s, mean
 # inflow 2 m/s (parabolic, peak 3 m/s) ramped up over 2 s as Turek & Hron do. The immersed method
-# (seed Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut out.
+# (Oks et al. 2022, Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut out.
 # Validation resolution: 5 mm near the flag (mesh.size), the solid 1.5x as coarse (solid.yaml).
 mesh:
   file: fluid.geo
@@ -14,10 +14,9 @@ boundary_conditions:
   - {tag: cylinder, type: no_slip}
   - {tag: outlet, type: traction_free}
 time:
-  # Heun, not SSP-RK3: the step is the solid's critical step, far below either tableau's limit,
-  # and at 5 mm the two give the same tip statistics to 0.2 % while Heun makes two projections per
-  # step instead of three (docs/performance.md, FSI; add --set fluid.time.scheme=ssp_rk3 to rerun
-  # the SSP-RK3 rows of docs/validation.md).
+  # Heun, not SSP-RK3: the coupled step is far below either tableau's convective limit, and at
+  # 5 mm the two gave the same tip statistics to 0.2 % (nodal coupling) while Heun makes two
+  # projections per step instead of three (docs/validation.md, "What we learned").
   scheme: heun
   end_time: 8.0    # from rest: the ramp ends at 2 s, the flag oscillates periodically after ~5 s
 pressure_solver:
@@ -29,7 +28,7 @@ coupling:
   transport: {kind: mpmd}
   flow_speed: 6.0  # m/s: twice the inflow peak, for the convective limit (the solid sets dt)
   body_boundaries: [cylinder]   # drag and lift: cylinder (its reaction) + flag (solid side)
-  reference:       # Turek & Hron 2006 (shared/reference/turek_hron.yaml, FSI3)
+  reference:       # Turek & Hron 2006, FSI3 (docs/references.md)
     tip_x_mean: -2.69e-3
     tip_x_amplitude: 2.53e-3
     tip_x_frequency: 10.9
