@@ -1,10 +1,9 @@
-// A leaflet-like plate for the 3D solid's speed runs (docs/performance.md): a
-// 10 mm x 10 mm sheet of thickness t, clamped along one edge (the leaflet's attachment to the
-// frame) and loaded by a follower pressure on one face (a transvalvular pressure). Meshed by the
-// solid program with quadratic tetrahedra (tet10): triangles of size h in the plane, extruded in
-// `layers` layers through the thickness (each prism cut into 3 tetrahedra). h = 0.24 mm with 2
-// layers gives 24,804 cells and 42,185 nodes, the solid size of Oks et al. 2022 (§2.4: 25 x 10^3 solid
-// elements).
+// A leaflet-like plate for the 3D solid's speed runs (docs/performance.md): a 10 mm x 10 mm sheet
+// of thickness t, clamped along one edge (the leaflet's attachment to the frame) and loaded by a
+// follower pressure on one face (a transvalvular pressure). Meshed by the solid program with
+// quadratic tetrahedra (tet10): triangles of size h in the plane, extruded in `layers` layers
+// through the thickness (each prism cut into 3 tetrahedra). h = 0.24 mm with 2 layers gives 24,804
+// cells and 42,185 nodes, the solid size of Oks et al. 2022 (§2.4: 25 x 10^3 solid elements).
 DefineConstant[ h = {0.00024, Name "Parameters/h"} ];
 DefineConstant[ t = {0.0004, Name "Parameters/t"} ];
 DefineConstant[ layers = {2, Name "Parameters/layers"} ];

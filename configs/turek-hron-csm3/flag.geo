@@ -1,6 +1,6 @@
-// Turek-Hron CSM flag (Turek & Hron 2006; docs/references.md): the elastic bar
-// [0.2, 0.6] x [0.19, 0.21] minus the disc of the rigid cylinder (centre (0.2, 0.2), radius 0.05). Its left end is the arc
-// where it is clamped to the cylinder; point A = (0.6, 0.2), the middle of its free end, is a
+// Turek-Hron CSM flag (Turek & Hron 2006; docs/references.md): the elastic bar [0.2, 0.6] x [0.19,
+// 0.21] minus the disc of the rigid cylinder (centre (0.2, 0.2), radius 0.05). Its left end is the
+// arc where it is clamped to the cylinder; point A = (0.6, 0.2), the middle of its free end, is a
 // mesh node. The solid program meshes this file with quadratic triangles (tri6) at size h.
 DefineConstant[ h = {0.005, Name "Parameters/h"} ];
 

@@ -1,7 +1,7 @@
-// Turek-Hron FSI channel, fluid side of the immersed method (Oks et al. 2022, §3.1, Figure 3).
-// The channel [0, 2.5] x [0, 0.41] minus the rigid cylinder (centre (0.2, 0.2), radius 0.05): the
-// cylinder is cut out, the elastic flag is NOT - the fluid mesh covers it (immersed, Oks et al. 2022, §2.3).
-// FSI2: the flag flaps +-80 mm at its tip, so the fine box spans y in [0.08, 0.32].
+// Turek-Hron FSI channel, fluid side of the immersed method (Oks et al. 2022, §3.1, Figure 3). The
+// channel [0, 2.5] x [0, 0.41] minus the rigid cylinder (centre (0.2, 0.2), radius 0.05): the
+// cylinder is cut out, the elastic flag is NOT - the fluid mesh covers it (immersed, Oks et al.
+// 2022, §2.3). FSI2: the flag flaps +-80 mm at its tip, so the fine box spans y in [0.08, 0.32].
 // Graded: size h in the box the flag sweeps (plus a margin for its boundary layers and the near
 // wake), growing linearly over `grade` to h_far elsewhere.
 //

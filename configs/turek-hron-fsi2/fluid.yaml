@@ -1,7 +1,8 @@
 # Turek-Hron FSI2, fluid side (README.md): Re = 100, rho_f = 1000 kg/m^3, nu_f = 1e-3 m^2/s, mean
 # inflow 1 m/s (parabolic, peak 1.5 m/s) ramped up over 2 s as Turek & Hron do. The immersed method
-# (Oks et al. 2022, Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut out.
-# Validation resolution: 5 mm near the flag (mesh.size), the solid 1.5x as coarse (solid.yaml).
+# (Oks et al. 2022, Algorithm 1): the fluid mesh covers the elastic flag, the rigid cylinder is cut
+# out. Validation resolution: 5 mm near the flag (mesh.size), the solid 1.5x as coarse
+# (solid.yaml).
 mesh:
   file: fluid.geo
   size: 0.005

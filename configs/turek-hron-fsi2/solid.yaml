@@ -1,10 +1,10 @@
 # Turek-Hron FSI2, solid side (README.md): the elastic flag, St Venant-Kirchhoff, plane strain,
 # rho_s = 10000 kg/m^3 (10 rho_f: the extra inertia rho_s - rho_f is carried on the solid side),
-# nu_s = 0.4, mu_s = 0.5 MPa (E = 1.4 MPa), clamped to the cylinder.
-# In FSI mode (Oks et al. 2022, Algorithm 1) the flag moves with the fluid velocity, coupled at the quadrature
-# points of its cells (coupling.points below), with the solid mesh 1.5x as coarse as the fluid's
-# (as turek-hron-fsi3; docs/validation.md, "What we learned"). Coupled at its nodes,
-# twice as fine as the fluid (the 2:1 rule of Oks et al. 2022), the flag does not flap at 10 or 7.5 mm.
+# nu_s = 0.4, mu_s = 0.5 MPa (E = 1.4 MPa), clamped to the cylinder. In FSI mode (Oks et al. 2022,
+# Algorithm 1) the flag moves with the fluid velocity, coupled at the quadrature points of its
+# cells (coupling.points below), with the solid mesh 1.5x as coarse as the fluid's (as turek-hron-
+# fsi3; docs/validation.md, "What we learned"). Coupled at its nodes, twice as fine as the fluid
+# (the 2:1 rule of Oks et al. 2022), the flag does not flap at 10 or 7.5 mm.
 mesh:
   file: solid.geo
   size: 0.0075     # 1.5 x fluid.yaml mesh.size: keep the ratio when changing the level

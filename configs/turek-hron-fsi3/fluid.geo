@@ -1,8 +1,8 @@
-// Turek-Hron FSI channel, fluid side of the immersed method (Oks et al. 2022, §3.1, Figure 3).
-// The channel [0, 2.5] x [0, 0.41] minus the rigid cylinder (centre (0.2, 0.2), radius 0.05): the
-// cylinder is cut out, the elastic flag is NOT - the fluid mesh covers it (immersed, Oks et al. 2022, §2.3).
-// Graded: size h in the box the flag sweeps (plus a margin for its boundary layers and the near
-// wake), growing linearly over `grade` to h_far elsewhere.
+// Turek-Hron FSI channel, fluid side of the immersed method (Oks et al. 2022, §3.1, Figure 3). The
+// channel [0, 2.5] x [0, 0.41] minus the rigid cylinder (centre (0.2, 0.2), radius 0.05): the
+// cylinder is cut out, the elastic flag is NOT - the fluid mesh covers it (immersed, Oks et al.
+// 2022, §2.3). Graded: size h in the box the flag sweeps (plus a margin for its boundary layers
+// and the near wake), growing linearly over `grade` to h_far elsewhere.
 //
 // Parameters: h is fluid.yaml's mesh.size, the others are set by name in its mesh.parameters
 // (e.g. fsirun turek-hron-fsi3 --set fluid.mesh.parameters.h_far=0.01):

@@ -1,10 +1,10 @@
 # Turek-Hron FSI3, solid side (README.md): the elastic flag, St Venant-Kirchhoff, plane strain,
 # rho_s = 1000 kg/m^3 (= rho_f), nu_s = 0.4, mu_s = 2 MPa (E = 5.6 MPa), clamped to the cylinder.
-# In FSI mode (Oks et al. 2022, Algorithm 1) the flag moves with the fluid velocity, here coupled at the
-# quadrature points of its cells (coupling.points below; Griffith & Luo's immersed FE coupling):
-# with it the solid mesh is 1.5x as COARSE as the fluid's near the flag. A solid finer than the
-# fluid, or as fine, drifts (docs/validation.md, "What we learned"). The scheme of
-# Oks et al. 2022, nodal coupling with the solid twice as fine (its 2:1 rule, §2.3.2), is
+# In FSI mode (Oks et al. 2022, Algorithm 1) the flag moves with the fluid velocity, here coupled
+# at the quadrature points of its cells (coupling.points below; Griffith & Luo's immersed FE
+# coupling): with it the solid mesh is 1.5x as COARSE as the fluid's near the flag. A solid finer
+# than the fluid, or as fine, drifts (docs/validation.md, "What we learned"). The scheme of Oks et
+# al. 2022, nodal coupling with the solid twice as fine (its 2:1 rule, §2.3.2), is
 #   --set solid.coupling.points=nodes --set solid.mesh.size=0.0025
 mesh:
   file: solid.geo
