@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The coupling benchmark table of docs/performance.md ("Coupling"): every combination of fluid
+# The coupling benchmark table of docs/performance.md ("Coupling: one exchange"): every combination of fluid
 # mesh size, solid node count and fluid rank count, each run once (medians over its steps).
 #   bench/coupling/run.sh [build dir, default build]   (run with nice, in the background: minutes)
 set -u

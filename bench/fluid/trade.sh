@@ -2,7 +2,8 @@
 # bench/fluid/trade.sh — the fluid's speed-accuracy trade on DFG 2D-1 (steady, Re 20): the error of
 # the drag coefficient and of the pressure difference against the reference (John & Matthies
 # 2001), and the wall time, across mesh sizes, Runge-Kutta tableaux and the two pressure solvers.
-# One rank per run. Prints a Markdown table for docs/performance.md, section Fluid.
+# One rank per run. Prints a Markdown table for docs/performance.md, section "Fluid: DFG 2D-1,
+# speed against accuracy".
 #   nice -n 10 bench/fluid/trade.sh > trade.md 2> trade.log &      # about 10 minutes on 2 cores
 # Environment: FSI_BUILD (default build), FSI_OUT (default $FSI_BUILD/trade).
 set -euo pipefail

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bench/fsi/drift.py RUN_DIR [--fields] — the immersed flag's shape drift in a coupled run.
 
-The tables of docs/validation.md, "Why ux misses". From RUN_DIR/solid-qoi.csv, at each upward
+The drift columns of docs/validation.md ("Solid mesh"). From RUN_DIR/solid-qoi.csv, at each upward
 crossing of tip_y through the window level (1 mm, near FSI3's mean) at least 0.5 s after the last
 one: the time, tip_x there ("ux straight": how far the tip comes back), the lowest tip_x and the
 extremes of tip_y over the next 0.19 s (one FSI3 period), the elastic energy at the crossing, and,

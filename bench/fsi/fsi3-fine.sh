@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # bench/fsi/fsi3-fine.sh OUT_BASE [FLUID_H]
 #
-# Turek-Hron FSI3 at a level finer than a session allows (default the 2.5 mm validation level:
+# Turek-Hron FSI3 at a level too long for one sitting (default the 2.5 mm validation level:
 # fluid 2.5 mm near the flag, solid 1.5x as coarse, the scene's defaults otherwise), from rest to
 # t = 8 s on 2 fluid + 1 solid ranks. About 3 hours on 2 idle cores, so it checkpoints every
 # 10 minutes of wall time and resumes: run the same command again after a stop (Ctrl-C, SIGTERM,
-# the end of a session) and it continues from the newest checkpoint, in a new part directory:
+# a batch system's time limit) and it continues from the newest checkpoint, in a new part directory:
 #
 #   OUT_BASE/part-1, part-2, ...    each a run directory (fsirun --output); a new part restarts
 #                                   from the newest part that holds a checkpoint

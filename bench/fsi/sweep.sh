@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # bench/fsi/sweep.sh [OUT_DIR]
 #
-# The speed-accuracy trade of the immersed FSI scheme on Turek-Hron FSI3 (issue: FSI end to end):
+# The speed-accuracy trade of the immersed FSI scheme on Turek-Hron FSI3:
 # runs the scene from rest to periodic statistics over a sweep of
-#   * the fluid mesh size near the flag (solid mesh half of it: the seed's 2:1 rule),
+#   * the fluid mesh size near the flag (solid mesh half of it: the 2:1 rule of
+#     Oks et al. 2022, §2.3.2),
 #   * the time step (solid coupling.safety: dt = safety * h_min / c_s; the solid sets dt here),
 #   * the fluid's Runge-Kutta tableau,
-#   * where the solid meets the fluid (solid coupling.points: nodes, the seed's scheme, or
-#     quadrature, degree 6, solid/coupling_points.hpp),
+#   * where the solid meets the fluid (solid coupling.points: nodes, the scheme of Oks et al. 2022,
+#     or quadrature, degree 6, solid/coupling_points.hpp),
 #   * the fluid .geo's other parameters (fluid mesh.parameters, e.g. the far field h_far),
 # and writes one CSV row per run (the six tip quantities, their errors against Turek & Hron 2006,
 # the largest of the six errors, dt, steps, wall time) into docs/fsi3-speed-accuracy.csv, and a
@@ -94,7 +95,7 @@ set datafile separator ","
 set logscale xy
 set xlabel "wall time [s], 1 fluid + 1 solid rank on 2 cores"
 set ylabel "largest relative error of the six tip quantities vs Turek-Hron 2006"
-set title "Turek-Hron FSI3, immersed (seed Algorithm 1): speed against accuracy"
+set title "Turek-Hron FSI3, immersed (Oks et al. 2022, Algorithm 1): speed against accuracy"
 set grid
 plot "$csv" every ::1 using 10:(\$23 > 0 ? \$23 : 1/0):1 with labels point pt 7 offset char 1,0.5 notitle
 GP

@@ -6,13 +6,14 @@ re-analyses a finished run, e.g. a run made before drag and lift were filtered) 
 statistics from there; its footer line says so.
 
 For each run: the six tip quantities and the forces with their errors against Turek & Hron (2006)
-(the reference the seed's Table 1 uses; in summary.yaml as <key>_error) and against the refined
+(the reference Oks et al. 2022, Table 1, use; in summary.yaml as <key>_error) and against the refined
 2010 values, then dt, steps, wall time and ranks. Prints Markdown. No dependencies beyond Python 3.
 """
 import os
 import sys
 
-# Turek et al. (2010) refined FSI3 reference (shared/reference/turek_hron.yaml, later_refined_reference).
+# Turek et al. (2010) refined FSI3 reference, as quoted by the Feel++ benchmark book
+# (docs/references.md).
 REF_2010_FSI3 = {
     "tip_x_mean": -2.88e-3, "tip_x_amplitude": 2.72e-3, "tip_x_frequency": 10.9,
     "tip_y_mean": 1.47e-3, "tip_y_amplitude": 34.99e-3, "tip_y_frequency": 5.5,

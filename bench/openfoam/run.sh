@@ -73,7 +73,7 @@ for h in "${SIZES[@]}"; do
   get() { awk -F= -v k="$1" '$1 == k {print $2}' analysis.txt; }
   cd_max=$(get cd_max); cl_max=$(get cl_max); st=$(get strouhal)
   err() { python3 -c "print('%+.2f' % (100 * ($1 - $2) / $2))"; }
-  # references: midpoints of the 1996 intervals (../shared/reference/dfg_cylinder.yaml)
+  # references: midpoints of the 1996 intervals (Schäfer & Turek 1996; docs/references.md)
   row="pimpleFoam,$h,$cells,$(get dt_min),$(get dt_max),${DT:+fixed}${DT:-$MAXCO},$cd_max,$cl_max,$st,$(err "$cd_max" 3.23),$(err "$cl_max" 1.00),$(err "$st" 0.300),$(get clmax_spread),$(get periods),$exec_t,$clock_t,1,$(date -u +%Y-%m-%dT%H:%MZ),OUT=$OUT END_TIME=$END_TIME WINDOW=$WINDOW MAXCO=$MAXCO DT=$DT DIVU=$DIVU${GMSH_ARGS:+ GMSH_ARGS='$GMSH_ARGS'} bench/openfoam/run.sh $h"
   echo "$row"
   echo "$row" >> "$CSV"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Speed of the solid program (docs/performance.md, section "Solid"): time per step and Newton
+# Speed of the solid program (docs/performance.md, section "Solid: Turek-Hron CSM3 and a 3D plate"): time per step and Newton
 # iterations per step for Turek-Hron CSM3 (default level, each linear solver) and for the 3D
 # leaflet-like plate of ~25,000 tet10 cells (configs/leaflet-plate-3d). Each case is run REPEATS
 # times (default 3), niced; the median of time_per_step_s is reported with the command.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Turek-Hron CSM1 and CSM3 validation runs of the solid program: three mesh levels (and two time
 # steps for CSM3), niced, one after the other; prints a Markdown table (value, reference, relative
-# error, wall time, command) for docs/validation.md, section "Solid: Turek-Hron CSM".
+# error, wall time, command) for docs/validation.md, section "Turek-Hron CSM1 and CSM3".
 #
 #   bench/solid/validate.sh [BUILD_DIR] [OUT_DIR] > bench/solid/validation.md 2> bench/solid/validation.log
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Program-level checkpoint/restart tests (issue 7), registered in tests/restart/CMakeLists.txt.
+# Program-level checkpoint/restart tests, registered in tests/restart/CMakeLists.txt.
 #   restart_tests.sh fluid RANKS      standalone fluid: run 2K steps with a checkpoint every K; resume
 #                                     a second run from step K; the two step-2K checkpoints agree
 #   restart_tests.sh solid RANKS      the same for the standalone dynamic solid (Newmark)
@@ -23,8 +23,8 @@
 # Environment (set by ctest): FSI_SOURCE_DIR, FSI_BINARY_DIR, MPIEXEC and the Open MPI variables.
 #
 # Tolerance: restored states are the stored bits and the runs repeat the same arithmetic, so the
-# states agree exactly; h5diff -p 1e-12 (relative) is the issue's bound and leaves room for nothing
-# else. A wrong restore (a missing field, a step counter off by one, a re-imposed boundary value)
+# states agree exactly; the check is h5diff -p 1e-12 (relative): a restart must
+# reproduce the state to round-off, and that bound leaves room for nothing else. A wrong restore (a missing field, a step counter off by one, a re-imposed boundary value)
 # moves the state by far more.
 set -uo pipefail
 mode=$1 ranks=$2 extra=${3:-}
@@ -218,7 +218,7 @@ fsi_stop)
   background run --set time.end_time=10
   for _ in $(seq 600); do grep -q "solid.*t = " "$out/run.log" 2>/dev/null && break; sleep 0.1; done
   sleep 1
-  if [ "$extra" = launcher ]; then  # fsirun itself (a session's end, a batch system's stop)
+  if [ "$extra" = launcher ]; then  # fsirun itself (a batch system's stop, a user's Ctrl-C)
     pid=$(pgrep -n -f "$bin/fsirun .*--output $out/run( |\$)")
   else
     pid=$(pid_of "$extra" run)
