@@ -1,4 +1,4 @@
-# Turek-Hron CSM1: the elastic flag under its own weight, static (shared/reference/turek_hron.yaml).
+# Turek-Hron CSM1: the elastic flag under its own weight, static (Turek & Hron 2006; docs/references.md).
 # St Venant-Kirchhoff, plane strain, rho_s = 1000 kg/m^3, nu = 0.4, mu = 0.5 MPa, g = 2 m/s^2.
 # Validated at this resolution (docs/validation.md, section Solid): target <= 1 % on u(A).
 mesh:

@@ -1,5 +1,5 @@
 # Turek-Hron CSM3: the elastic flag released from rest under gravity, dynamic
-# (shared/reference/turek_hron.yaml). St Venant-Kirchhoff, plane strain, rho_s = 1000 kg/m^3,
+# (Turek & Hron 2006; docs/references.md). St Venant-Kirchhoff, plane strain, rho_s = 1000 kg/m^3,
 # nu = 0.4, mu = 0.5 MPa, g = 2 m/s^2; undamped Newmark (trapezoidal rule).
 # Validated at this resolution and step (docs/validation.md, section Solid): target <= 2 %.
 mesh:
