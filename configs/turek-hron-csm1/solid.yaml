@@ -18,6 +18,6 @@ load_stepping:
   steps: 2
 points:
   - {name: tip, x: [0.6, 0.2]}
-references:
+references:        # Turek & Hron 2006, CSM1 (docs/references.md)
   - {key: tip_displacement_x, value: -7.187e-3}
   - {key: tip_displacement_y, value: -66.10e-3}

@@ -24,7 +24,7 @@ points:
   - {name: tip, x: [0.6, 0.2]}
 output:
   every: 20
-references:
+references:        # Turek & Hron 2006, CSM3 (docs/references.md)
   - {key: tip_x_mean, value: -14.305e-3}
   - {key: tip_x_amplitude, value: 14.305e-3}
   - {key: tip_x_frequency, value: 1.0995}
