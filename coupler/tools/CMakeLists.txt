@@ -20,3 +20,4 @@ add_executable(mirror-msh mirror_msh.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nompi_solid.cpp)
   add_executable(nompi-solid nompi_solid.cpp)
 endif()
+add_executable(spring-body spring_body.cpp)  # the worked example of the protocol document

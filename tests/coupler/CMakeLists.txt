@@ -60,3 +60,12 @@ foreach(case IN ITEMS transports solid-ranks prescribed killed-mpmd killed-mid-m
   set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 120 PROCESSORS 3)
   fsi_set_mpi_env(${name})
 endforeach()
+
+# The worked example of docs/coupling-protocol.md: the fluid with the outside solid spring-body.
+add_test(NAME coupler_programs.spring-cylinder-socket
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spring_cylinder_socket.sh $<TARGET_FILE_DIR:fluid>
+                 ${PROJECT_SOURCE_DIR}/configs/spring-cylinder-socket
+                 ${CMAKE_CURRENT_BINARY_DIR}/programs/spring-cylinder-socket)
+set_tests_properties(coupler_programs.spring-cylinder-socket PROPERTIES LABELS "mpi;coupling"
+                     TIMEOUT 60 PROCESSORS 2)
+fsi_set_mpi_env(coupler_programs.spring-cylinder-socket)
