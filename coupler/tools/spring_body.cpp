@@ -1,7 +1,8 @@
 // spring-body: a rigid cylinder held in the flow by springs, an outside solid program that speaks
 // the TCP transport of docs/coupling-protocol.md with POSIX sockets and the C++ standard library
-// only (no MPI, no project library). It is the worked example of that document ("A solid in 100
-// lines of pseudo-code"), and the scene configs/spring-cylinder-socket runs it.
+// only (no MPI, no project library). It is the worked example of that document (section "A minimal
+// outside solid" gives this program's loop in pseudo-code), and configs/spring-cylinder-socket
+// runs it.
 //
 //   spring-body --address-file F | --host H --port P
 //               --dt DT --end-time T --fluid-density RHO     (the fluid's: compared in HELLO)
@@ -28,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -45,8 +47,8 @@
 
 namespace {
 
-constexpr int dim = 2;
-constexpr std::uint32_t protocol_version = 3;
+constexpr int dim = 2;                         // the body is a ring in a 2D fluid
+constexpr std::uint32_t protocol_version = 3;  // protocol doc, first lines
 enum Tag : std::int32_t {
   tag_connect = 1,
   tag_endpoints = 2,
@@ -287,7 +289,7 @@ std::map<std::string, std::string> read_fresh_address_file(const std::string& pa
           e[line.substr(0, space)] = line.substr(space + 1);
     }
     const bool stale = e.count("pid") && e["hostname"] == this_host() &&
-                       kill(static_cast<pid_t>(std::stol(e["pid"])), 0) != 0;
+                       kill(static_cast<pid_t>(std::stol(e["pid"])), 0) != 0 && errno == ESRCH;
     if (e.count("pid") && !stale) {
       if (e["transport"] != "socket")
         throw std::runtime_error(path + ": the fluid publishes a '" + e["transport"] +
@@ -376,7 +378,8 @@ void handshake(const Options& o, Fluid& fluid) {
   send_frame(fluid.ranks[0], tag_hello, h);
   const auto theirs = receive_frame(fluid.ranks[0], tag_hello);
   Reader r{theirs};
-  r.take(8);  // "fsi-cplr"
+  if (std::memcmp(r.take(8), "fsi-cplr", 8) != 0)
+    throw std::runtime_error("the fluid's HELLO does not start with \"fsi-cplr\"");
   if (const auto v = r.get<std::uint32_t>(); v != protocol_version)
     throw std::runtime_error("coupling protocol version differs: fluid " + std::to_string(v));
   r.take(4);  // side
@@ -402,7 +405,7 @@ struct Body {
   std::vector<double> anchor, x, force, u;  ///< dim per point
   double stiffness = 0;
 
-  Body(const Options& o) : stiffness(o.stiffness) {
+  explicit Body(const Options& o) : stiffness(o.stiffness) {
     for (std::int64_t a = 0; a < o.points; ++a) {
       const double angle = 2 * std::numbers::pi * static_cast<double>(a) / o.points;
       anchor.push_back(o.center[0] + o.radius * std::cos(angle));
@@ -435,8 +438,7 @@ struct Body {
   }
 };
 
-// ---- Each step: STEP to every fluid rank, VELOCITY from every fluid rank
-// -------------------------
+// ---- Each step: STEP to every fluid rank, VELOCITY from every fluid rank ----------------------
 
 // STEP n: to fluid rank f the points in its closed box; a point in no box goes to rank 0.
 void send_step(const Fluid& fluid, const Body& body, std::int64_t n) {
@@ -514,6 +516,10 @@ class Series {
     for (std::size_t i = 0; i < 4; ++i) out_ << (i ? "," : "") << shortest(values[i]);
     out_ << "\n" << std::flush;
   }
+  void close() {  // before BYE: the fluid reads the file once BYE has arrived
+    if (out_.is_open())
+      out_.close();
+  }
 
  private:
   std::ofstream out_;
@@ -582,6 +588,7 @@ int run(const Options& o) {
         series.row(static_cast<double>(done) * o.dt, body);  // f^n acted over (t_n, t_n+1)
       for (std::size_t i = 0; i < body.x.size(); ++i) body.x[i] += o.dt * body.u[i];
     }
+    series.close();
     say_bye(fluid, done, stop);
     const auto load = body.load();
     std::printf(
