@@ -2,6 +2,7 @@
 // key path, value found, what was expected.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -83,6 +84,57 @@ TEST(ConfigRules, MissingRequiredKeyNamesTheBlock) {
   EXPECT_EQ(error_of(edited("    type: wall\n", "")),
             "fluid.yaml:12:5: boundary_conditions.1.type is required (kind of condition)");
   EXPECT_EQ(error_of(""), "fluid.yaml: mesh is required (the mesh)");
+}
+
+// A typo of a required key hides it: the unknown key and its suggestion come first, with their
+// own location, then what is missing (a block key and a value key).
+TEST(ConfigRules, AMisspeltRequiredKeyIsNamedBeforeTheMissingOne) {
+  EXPECT_EQ(error_of(edited("mesh:\n", "mesj:\n")),
+            "fluid.yaml:1:1: unknown key 'mesj' in 'fluid' (did you mean 'mesh'?)\n"
+            "fluid.yaml:1:1: mesh is required (the mesh)");
+  EXPECT_EQ(error_of(edited("  dt: 1e-3\n", "  dtt: 1e-3\n")),
+            "fluid.yaml:4:3: unknown key 'dtt' in 'time' (did you mean 'dt'?)\n"
+            "fluid.yaml:4:3: time.dt is required (time step, s)");
+  // A key that is no typo of the missing one is left for the block's own unknown-key check.
+  EXPECT_EQ(error_of(edited("  dt: 1e-3\n", "  zzz: 1e-3\n")),
+            "fluid.yaml:4:3: time.dt is required (time step, s)");
+}
+
+// A config is refused before it is walked when its aliases would multiply it: nine nested
+// anchors of ten aliases each are 10^9 values (it ran for minutes before the bound).
+TEST(ConfigRules, NestedAliasesThatExpandTooFarAreRefused) {
+  std::string yaml =
+      std::string(example_yaml()) + "laughs:\n  l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 9; ++level) {
+    yaml += "  l" + std::to_string(level) + ": &l" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i)
+      yaml += std::string(i ? ", " : "") + "*l" + std::to_string(level - 1);
+    yaml += "]\n";
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = error_of(yaml);
+  // l_k holds 1 + 10 |l_(k-1)| values: l5 (line 20), at 1 111 111, is the first past 10^6.
+  EXPECT_EQ(message.rfind("fluid.yaml:20:", 0), 0u) << message;
+  EXPECT_NE(message.find("the aliases (*name) expand the config to more than 1000000 values"),
+            std::string::npos)
+      << message;
+  // The refusal must not walk the expansion: generous, it takes about a millisecond.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  // A few aliases are fine: the expansion of l2 (111 values) stays far below the bound, and the
+  // config fails only on its unknown key.
+  const std::string small =
+      std::string(example_yaml()) + "laughs:\n  a: &a [x, x]\n  b: [*a, *a]\n";
+  EXPECT_EQ(error_of(small),
+            "fluid.yaml:14:1: unknown key 'laughs' in 'fluid' (expected one of: "
+            "boundary_conditions, fluid, mesh, output, probe, time)");
+}
+
+TEST(ConfigRules, AConfigLargerThanTheBoundIsRefused) {
+  const std::string huge = std::string(example_yaml()) + "# " + std::string(17u << 20, 'x') + "\n";
+  const std::string message = error_of(huge);
+  EXPECT_EQ(message,
+            "fluid.yaml: the config has " + std::to_string(huge.size()) +
+                " bytes (expected at most 16777216, 16 MiB: a YAML config, not a data file)");
 }
 
 TEST(ConfigRules, UnknownKeySuggestsTheClosestKnownKey) {

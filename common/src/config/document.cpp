@@ -1,5 +1,6 @@
 // Document: load a config file, check its structure, apply overrides, hand out the root Block.
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -43,6 +44,12 @@ void check_keys(const Session& session, const YAML::Node& node) {
   }
 }
 
+// Bounds of what a config may hold. The largest shipped config is a few kB with some 300 values;
+// an inline table of 10^5 rows fits both bounds. Anything larger is not a config but a mistake or
+// an attack, and is refused before it costs memory or time.
+constexpr std::uintmax_t max_config_bytes = 16u << 20;
+constexpr std::size_t max_expanded_nodes = 1'000'000;
+
 // One document or none; a second one is refused before yaml-cpp builds anything (see
 // document_scan.hpp for why YAML::LoadAll is not used).
 YAML::Node parse(const std::string& yaml, const std::string& name) {
@@ -59,7 +66,15 @@ YAML::Node parse(const std::string& yaml, const std::string& name) {
                        "at line "
                     << second.line + 1 << "); expected one");
     }
-    return starts.empty() ? YAML::Node() : YAML::Load(yaml);
+    if (starts.empty())
+      return YAML::Node();
+    const detail::AliasExpansion expansion = detail::count_expanded_nodes(yaml, max_expanded_nodes);
+    FSI_CHECK(!expansion.over_limit,
+              name << ":" << expansion.where.line + 1 << ":" << expansion.where.column + 1
+                   << ": the aliases (*name) expand the config to more than " << max_expanded_nodes
+                   << " values (expected a config of at most that many once every alias is "
+                      "replaced by its anchor's content: nested aliases multiply)");
+    return YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     FSI_FAIL(name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
                   << ": malformed YAML: " << e.msg);
@@ -78,6 +93,10 @@ Document Document::from_file(const std::filesystem::path& file,
                           << std::filesystem::current_path(ec).string() << ")");
   FSI_CHECK(!std::filesystem::is_directory(file, ec),
             file.string() << ": is a directory, expected a YAML config file");
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  FSI_CHECK(ec || bytes <= max_config_bytes,
+            file.string() << ": the config file has " << bytes << " bytes (expected at most "
+                          << max_config_bytes << ", 16 MiB: a YAML config, not a data file)");
   std::ifstream in(file);
   FSI_CHECK(in.good(), file.string()
                            << ": cannot open config file (" << std::strerror(errno) << ")");
@@ -88,6 +107,9 @@ Document Document::from_file(const std::filesystem::path& file,
 
 Document Document::from_string(std::string_view yaml, std::string display_name,
                                const std::vector<std::string>& overrides) {
+  FSI_CHECK(yaml.size() <= max_config_bytes,
+            display_name << ": the config has " << yaml.size() << " bytes (expected at most "
+                         << max_config_bytes << ", 16 MiB: a YAML config, not a data file)");
   auto session = std::make_shared<Session>();
   session->file = std::move(display_name);
   session->tree = parse(std::string(yaml), session->file);

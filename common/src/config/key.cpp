@@ -360,8 +360,8 @@ T Key<T>::required() {
   if (std::optional<T> value = read_value<T>(state, key_, spec_)) {
     return std::move(*value);
   }
-  raise(detail::block_location(state) + ": " + path + " is required" +
-        detail::required_hint(spec_.doc, spec_.unit));
+  raise(
+      detail::missing_required_message(state, key_, detail::required_hint(spec_.doc, spec_.unit)));
 }
 
 template <class T>

@@ -63,8 +63,7 @@ Block BlockKey::make(const char* requirement, bool allow_absent) {
   const YAML::Node value = detail::lookup(parent, key_);
   if (!value.IsDefined()) {
     if (!allow_absent) {
-      raise(detail::block_location(parent) + ": " + path + " is required" +
-            detail::required_hint(doc_, ""));
+      raise(detail::missing_required_message(parent, key_, detail::required_hint(doc_, "")));
     }
     child.present = false;
     child.mark = parent.mark;
@@ -105,8 +104,7 @@ std::vector<Block> ListKey::make(const char* requirement, bool allow_absent) {
   parent.read_keys.insert(key_);
   const YAML::Node value = detail::lookup(parent, key_);
   if (!value.IsDefined() && !allow_absent) {
-    raise(detail::block_location(parent) + ": " + path + " is required" +
-          detail::required_hint(doc_, ""));
+    raise(detail::missing_required_message(parent, key_, detail::required_hint(doc_, "")));
   }
   if (value.IsDefined() && !value.IsSequence() && !is_empty_value(value)) {
     raise(session.where(path, detail::value_mark(parent, key_, value)) + ": " + path +

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fsi/common/error.hpp"
+#include "suggest.hpp"
 
 namespace fsi::common::config::detail {
 
@@ -140,6 +141,22 @@ std::string required_hint(const std::string& doc, const std::string& unit) {
   if (doc.empty())
     return " (in " + unit + ")";
   return " (" + doc + ", " + unit + ")";
+}
+
+std::string missing_required_message(const BlockState& block, const std::string& key,
+                                     const std::string& hint) {
+  std::string typos;
+  if (block.present && block.node.IsMap()) {
+    for (auto it = block.node.begin(); it != block.node.end(); ++it) {
+      const std::string written = it->first.Scalar();
+      if (block.read_keys.count(written) != 0 || !closest_match(written, {key}))
+        continue;
+      typos += block.session->where(join_path(block.path, written), it->first.Mark()) +
+               ": unknown key '" + written + "' in '" + block.session->display_name(block) +
+               "' (did you mean '" + key + "'?)\n";
+    }
+  }
+  return typos + block_location(block) + ": " + join_path(block.path, key) + " is required" + hint;
 }
 
 }  // namespace fsi::common::config::detail

@@ -96,4 +96,11 @@ std::shared_ptr<BlockState> share(const std::shared_ptr<BlockState>& owner_of_se
 /// " (doc, unit)" / " (doc)" / "" for "is required" messages.
 std::string required_hint(const std::string& doc, const std::string& unit);
 
+/// The message for a required `key` absent from `block`. A misspelt key hides the required one it
+/// stands for, and its "unknown key" error would come only when the block is finished, after this
+/// one: so the keys of the block that no reader has taken yet and that are a plausible typo of
+/// `key` come first, each with its file:line:col, then "<path> is required<hint>".
+std::string missing_required_message(const BlockState& block, const std::string& key,
+                                     const std::string& hint);
+
 }  // namespace fsi::common::config::detail
