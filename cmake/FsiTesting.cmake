@@ -31,6 +31,7 @@ function(fsi_add_gtest)
   add_test(NAME ${T_NAME} COMMAND ${T_NAME} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        ENVIRONMENT "FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  fsi_fail_if_no_gtest_ran(${T_NAME})
 endfunction()
 
 function(fsi_add_mpi_gtest)
@@ -52,7 +53,16 @@ function(fsi_add_mpi_gtest)
     set_tests_properties(${T_NAME}.np${np} PROPERTIES
       LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${np}
       ENVIRONMENT "${FSI_MPI_TEST_ENV};FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR}")
+    fsi_fail_if_no_gtest_ran(${T_NAME}.np${np})
   endforeach()
+endfunction()
+
+# GoogleTest exits 0 when a --gtest_filter matches nothing (a renamed TEST), and Debian 12's 1.12
+# has no --gtest_fail_if_no_tests: a test whose binary ran no test case fails on the summary line
+# that says so. Every GoogleTest registration calls this.
+set(FSI_GTEST_RAN_NOTHING "\\[==========\\] 0 tests from")
+function(fsi_fail_if_no_gtest_ran test_name)
+  set_property(TEST ${test_name} APPEND PROPERTY FAIL_REGULAR_EXPRESSION "${FSI_GTEST_RAN_NOTHING}")
 endfunction()
 
 # Environment for tests that launch mpirun themselves (program-level tests).

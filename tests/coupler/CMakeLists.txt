@@ -45,6 +45,7 @@ foreach(pair IN ITEMS "1;1" "2;1" "3;1" "4;1" "1;2" "2;2" "4;2")
              WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 120 PROCESSORS ${np}
       ENVIRONMENT "${FSI_MPI_TEST_ENV};FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR};FSI_COUPLER_FLUID_RANKS=${nf};FSI_COUPLER_SOLID_RANKS=${ns}")
+    fsi_fail_if_no_gtest_ran(${name})
   endforeach()
 endforeach()
 

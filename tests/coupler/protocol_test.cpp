@@ -154,8 +154,12 @@ TEST(Handshake, EveryDifferenceIsListedWithBothValues) {
   EXPECT_NE(e.find("solid node count: fluid expects 40, solid has 42"), std::string::npos) << e;
   EXPECT_NE(e.find("shared setting 'dt': fluid 1e-05, solid 2e-05"), std::string::npos) << e;
   EXPECT_NE(e.find("shared setting 't_end': fluid (not set), solid 0.5"), std::string::npos) << e;
-  // The solid side compares the same two HELLOs: the same text.
-  EXPECT_EQ(e, error_of(f, s));
+  // Each side holds its own HELLO as built and the other's as decoded from the wire: both must
+  // print the same text, so nothing the comparison reads may be lost in the encoding.
+  const Hello f_on_the_wire = decode_hello(encode_hello(f));
+  const Hello s_on_the_wire = decode_hello(encode_hello(s));
+  EXPECT_EQ(error_of(f, s_on_the_wire), e);  // what the fluid prints
+  EXPECT_EQ(error_of(f_on_the_wire, s), e);  // what the solid prints
 }
 
 TEST(Handshake, VersionAndRoles) {

@@ -173,11 +173,12 @@ killed-mid-message-mpmd)
 partner-never-joins-mpmd)
   # The other program of the MPMD job never joins the coupling: the fluid stops at its connect
   # timeout instead of waiting forever.
-  # Asserted: the fluid names the problem and calls MPI_Abort within 15 s. Not asserted: how fast
-  # mpirun then tears the job down. In 1 of 3 full-suite runs on a loaded 2-core machine
-  # (2026-12-17) Open MPI 4.1 had not ended the job 120 s after the abort (the solid had already
-  # finalized normally); alone the case ends in 3 s. So the job gets 60 s after the message and is
-  # then killed, with a warning, instead of failing on Open MPI's teardown.
+  # Asserted: the fluid names the problem and calls MPI_Abort within 15 s, and every fluid process
+  # has exited within 60 s of it. Not asserted: how fast mpirun itself then ends. In 1 of 3
+  # full-suite runs on a loaded 2-core machine (2026-12-17) Open MPI 4.1 had not ended the job
+  # 120 s after the abort (the solid had already finalized normally, the fluid processes were
+  # gone); alone the case ends in 3 s. So a lingering mpirun whose programs have all exited is
+  # killed with a note, and a fluid process still alive is a failure.
   begin=$(now)
   "$MPIEXEC" --oversubscribe -np 2 "$FLUID" --transport mpmd --connect-timeout 2 \
     : -np 1 "$SOLID" --transport mpmd --no-coupling 1 > run.log 2>&1 &
@@ -191,8 +192,15 @@ partner-never-joins-mpmd)
   expect_in "$message" run.log
   for _ in $(seq 300); do kill -0 "$job" 2> /dev/null || break; sleep 0.2; done
   if kill -0 "$job" 2> /dev/null; then
-    echo "WARNING ($case_name): mpirun had not ended the aborted job 60 s later; killed"
+    # mpirun starts the programs of a one-host job as its own children.
+    alive=$(pgrep -P "$job" -f "$FLUID" | tr '\n' ' ' || true)
+    if [ -n "$alive" ]; then
+      kill -KILL $alive "$job" 2> /dev/null || true
+      show run.log
+      fail "fluid process(es) $alive still running 60 s after the abort"
+    fi
     kill -KILL "$job"
+    echo "note ($case_name): the fluid processes had exited; mpirun had not ended 60 s later (killed)"
   else
     wait "$job" && fail "exit code 0"
   fi
