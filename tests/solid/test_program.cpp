@@ -79,6 +79,29 @@ TEST(SolidProgram, Csm1CoarseMatchesTheStoredRun) {
   EXPECT_TRUE(fs::exists(r.dir / "config.resolved.yaml"));
 }
 
+// CSM1 as a 3D slab (configs/turek-hron-csm1-slab: the flag extruded one thickness in z, u_z = 0
+// on both z faces, tet10) against the 2D scene (tri6) at the same h: plane strain both ways, so
+// the tips must agree up to the two meshes' discretisation errors. At h = 10 mm each run is within
+// 0.71 % (2D) and 0.53 % (3D) of Turek & Hron's u(A), with the same sign (measured 2026-12-19),
+// and their difference was 0.18 % (x) and 0.10 % (y); 0.5 % is the bound asked of the 3D solid,
+// met with a margin of 2.7x. u_z is free inside the slab and held on its faces: it must vanish
+// up to round-off of the solve (measured 7e-8 of u_y; bound 1e-6).
+TEST(SolidProgram, Csm1SlabIn3DGivesThe2DTipDisplacement) {
+  const Outcome flat = run_solid("turek-hron-csm1", "--set mesh.size=0.01", "csm1_2d_h0.01");
+  const Outcome slab = run_solid("turek-hron-csm1-slab", "--set mesh.size=0.01", "csm1_slab_h0.01");
+  ASSERT_EQ(flat.status, 0) << flat.log;
+  ASSERT_EQ(slab.status, 0) << slab.log;
+  const YAML::Node a = YAML::LoadFile((flat.dir / "summary.yaml").string());
+  const YAML::Node b = YAML::LoadFile((slab.dir / "summary.yaml").string());
+  for (const char* key : {"tip_displacement_x", "tip_displacement_y"}) {
+    const double two_d = a[key].as<double>(), three_d = b[key].as<double>();
+    EXPECT_LE(std::abs(three_d - two_d), 5e-3 * std::abs(two_d))
+        << key << ": 3D slab " << three_d << ", 2D " << two_d;
+  }
+  EXPECT_LE(std::abs(b["tip_displacement_z"].as<double>()),
+            1e-6 * std::abs(b["tip_displacement_y"].as<double>()));
+}
+
 TEST(SolidProgram, Csm3ShortMatchesTheStoredRunOnOneAndTwoRanks) {
   const std::string args = "--set mesh.size=0.01 --set time.dt=0.01 --set time.end_time=2.0";
   const Outcome one = run_solid("turek-hron-csm3", args, "csm3_short_np1");
