@@ -25,19 +25,10 @@ void read_rows_impl(MPI_Comm comm, hid_t file, const std::string& name, int num_
   const Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
   collective_check(comm, dataset.valid(), "HDF5: cannot open dataset " + name);
   const Handle file_space(H5Dget_space(dataset.get()), H5Sclose);
-  const std::array<hsize_t, 2> local_dims{static_cast<hsize_t>(rows.size() / num_columns),
-                                          static_cast<hsize_t>(num_columns)};
-  const Handle memory_space(H5Screate_simple(2, local_dims.data(), nullptr), H5Sclose);
-  if (rows.empty()) {
-    H5Sselect_none(file_space.get());
-    H5Sselect_none(memory_space.get());
-  } else {
-    const std::array<hsize_t, 2> start{static_cast<hsize_t>(first_row), 0};
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, local_dims.data(),
-                        nullptr);
-  }
-  const Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-  H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE);
+  const Handle memory_space =
+      select_rows(file_space.get(), first_row, static_cast<std::int64_t>(rows.size()) / num_columns,
+                  num_columns);
+  const Handle transfer = collective_transfer();
   T dummy{};  // HDF5 wants a valid pointer even when this rank reads nothing
   const herr_t status =
       H5Dread(dataset.get(), native_type<T>(), memory_space.get(), file_space.get(), transfer.get(),

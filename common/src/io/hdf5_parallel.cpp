@@ -27,19 +27,10 @@ void write_rows_impl(MPI_Comm comm, hid_t file, const std::string& name, std::in
                        H5Dclose);
   check(comm, dataset.valid(), "HDF5: cannot create dataset " + name);
 
-  const std::array<hsize_t, 2> local_dims{static_cast<hsize_t>(rows.size() / num_columns),
-                                          static_cast<hsize_t>(num_columns)};
-  const Handle memory_space(H5Screate_simple(2, local_dims.data(), nullptr), H5Sclose);
-  if (rows.empty()) {
-    H5Sselect_none(file_space.get());
-    H5Sselect_none(memory_space.get());
-  } else {
-    const std::array<hsize_t, 2> start{static_cast<hsize_t>(first_row), 0};
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, local_dims.data(),
-                        nullptr);
-  }
-  const Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-  H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE);
+  const Handle memory_space =
+      select_rows(file_space.get(), first_row, static_cast<std::int64_t>(rows.size()) / num_columns,
+                  num_columns);
+  const Handle transfer = collective_transfer();
   const T dummy{};  // HDF5 wants a valid pointer even when this rank writes nothing
   const herr_t status = H5Dwrite(dataset.get(), memory_type, memory_space.get(), file_space.get(),
                                  transfer.get(), rows.empty() ? &dummy : rows.data());
@@ -47,6 +38,28 @@ void write_rows_impl(MPI_Comm comm, hid_t file, const std::string& name, std::in
 }
 
 }  // namespace
+
+Handle select_rows(hid_t file_space, std::int64_t first_row, std::int64_t num_local_rows,
+                   int num_columns) {
+  const std::array<hsize_t, 2> local_dims{static_cast<hsize_t>(num_local_rows),
+                                          static_cast<hsize_t>(num_columns)};
+  Handle memory_space(H5Screate_simple(2, local_dims.data(), nullptr), H5Sclose);
+  if (num_local_rows == 0) {
+    H5Sselect_none(file_space);
+    H5Sselect_none(memory_space.get());
+  } else {
+    const std::array<hsize_t, 2> start{static_cast<hsize_t>(first_row), 0};
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, local_dims.data(),
+                        nullptr);
+  }
+  return memory_space;
+}
+
+Handle collective_transfer() {
+  Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE);
+  return transfer;
+}
 
 hid_t create_file(MPI_Comm comm, const std::filesystem::path& path) {
   const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);

@@ -18,6 +18,7 @@ class Handle {
   using Closer = herr_t (*)(hid_t);
   Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
   Handle(const Handle&) = delete;
+  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
   Handle& operator=(const Handle&) = delete;
   ~Handle() {
     if (id_ >= 0) {
@@ -31,6 +32,16 @@ class Handle {
   hid_t id_;
   Closer closer_;
 };
+
+/// @brief Select this rank's contiguous rows [first_row, first_row + num_local_rows) of a
+/// num_columns-wide 2D dataset in `file_space`, and return the matching memory space
+/// (num_local_rows x num_columns). A rank without rows selects nothing in either space, as a
+/// collective read or write needs every rank to take part.
+Handle select_rows(hid_t file_space, std::int64_t first_row, std::int64_t num_local_rows,
+                   int num_columns);
+
+/// @brief A dataset transfer property list for collective MPI-IO.
+Handle collective_transfer();
 
 /// @brief Create (truncate) a file for collective MPI-IO access on comm. Throws on every rank when
 /// creation fails. @note Collective.
