@@ -1,9 +1,9 @@
 # fsi::coupler — transports (MPMD intercommunicator, MPI port, TCP socket), handshake and protocol,
 # point location, transfer operators J and S = Jᵀ. Linked by both programs (and by third-party solids).
-# Only the common areas the coupler uses (errors/logging, mesh, halo exchange and MPI helpers), so
-# that work in progress elsewhere in common cannot break the coupler or the programs linking it.
-set(_coupler_common fsi_common_parallel fsi_common_mesh fsi_common_util)
-file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# It reads the `coupling.transport` block both programs share (config) and holds both programs'
+# main() error path (the run guard's clean stop, in checkpoint), so it links all of common.
+set(_coupler_common fsi::common)
+file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(_src)
   add_library(fsi_coupler STATIC ${_src})
   target_include_directories(fsi_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

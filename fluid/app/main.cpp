@@ -14,6 +14,7 @@
 #include "fsi/common/program_rank.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/common/stderr_line.hpp"
+#include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 #include "fsi/fluid/coupled_fluid_driver.hpp"
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
     } else {
       fsi::common::log::configure("fluid", MPI_COMM_WORLD, options.log_level);
       fsi::common::log::set_all_ranks(options.log_all_ranks);
-      const bool coupled = fsi::fluid::config_is_coupled(options.config_file);
+      const bool coupled = fsi::coupler::config_is_coupled(options.config_file, "fluid");
       driver_started = true;
       if (coupled) {
         // A `coupling:` block: run with the solid program (coupled_fluid_driver.hpp, fsirun).

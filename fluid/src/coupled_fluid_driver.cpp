@@ -17,6 +17,7 @@
 #include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/run_guard.hpp"
+#include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/partner_notice.hpp"
@@ -74,17 +75,6 @@ TimeStepProposal propose_time_step(const FluidSolver& solver, const FluidConfig&
   // agreement's MIN reduction takes the smallest over the ranks.
   proposal.fluid_cell_size = common::smallest_altitude(solver.mesh().local);
   return proposal;
-}
-
-/// What both programs must agree on, compared in the handshake (coupler/settings.hpp).
-coupler::SharedSettings shared_settings(double dt, const FluidConfig& config,
-                                        coupler::TransportKind transport) {
-  coupler::SharedSettings shared;
-  shared.set("dt", dt);
-  shared.set("end_time", config.time.end_time);
-  shared.set("fluid_density", config.fluid.density);
-  shared.set("transport", std::string(coupler::transport_kind_name(transport)));
-  return shared;
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -179,8 +169,13 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
                          {.program = "fluid", .config_hash = config_hash});
 
   coupler::FluidCouplingSettings cs;
-  cs.shared = shared_settings(agreed.dt, configs.fluid, configs.coupled.transport.kind);
-  cs.shared.set("restart_step", solver.steps());  // the solid's must be the same
+  // What both programs must agree on, compared in the handshake; the solid's restart step must be
+  // this one.
+  cs.shared = coupler::shared_settings({.dt = agreed.dt,
+                                        .end_time = configs.fluid.time.end_time,
+                                        .fluid_density = configs.fluid.fluid.density,
+                                        .transport = configs.coupled.transport.kind,
+                                        .restart_step = solver.steps()});
   cs.location = configs.coupled.location;
   coupler::FluidCoupling coupling(me, mesh, cs);
   common::log::info("coupled with ", coupling.num_solid_nodes(),

@@ -1,7 +1,7 @@
 // The fluid.yaml `coupling:` block: each key is documented here, where it is read.
 #include "fsi/fluid/coupled_fluid_settings.hpp"
 
-#include "fsi/common/config_document.hpp"
+#include "fsi/coupler/coupling_config.hpp"
 #include "fsi/fluid/fluid_config.hpp"
 
 namespace fsi::fluid {
@@ -48,49 +48,6 @@ coupler::LocationSettings read_location(common::config::Block b) {
 
 }  // namespace
 
-coupler::TransportSettings read_transport_settings(common::config::Block b) {
-  coupler::TransportSettings s;
-  const std::string kind =
-      b.get<std::string>("kind")
-          .doc(
-              "how the programs find each other: mpmd (one mpirun job, fsirun's default), "
-              "split (one executable running both), mpi-port (two jobs, ompi-server), socket")
-          .one_of({"mpmd", "split", "mpi-port", "socket"})
-          .or_default("mpmd");
-  s.kind = coupler::parse_transport_kind(kind);
-  s.address_file = b.get<std::string>("address_file")
-                       .doc(
-                           "mpi-port / socket: the file through which the fluid publishes its "
-                           "address (relative to the working directory)")
-                       .or_default("");
-  s.host = b.get<std::string>("host")
-               .doc("socket: address to listen on / connect to")
-               .or_default(s.host);
-  s.port = b.get<int>("port")
-               .doc("socket: TCP port of fluid rank 0 (0: chosen by the system)")
-               .min(0)
-               .max(65535)
-               .or_default(s.port);
-  s.connect_timeout = b.get<double>("connect_timeout")
-                          .unit("s")
-                          .doc("wait at most this long for the partner to connect and answer")
-                          .positive()
-                          .or_default(s.connect_timeout);
-  s.exchange_timeout = b.get<double>("exchange_timeout")
-                           .unit("s")
-                           .doc("wait at most this long for any one message of a step")
-                           .positive()
-                           .or_default(s.exchange_timeout);
-  b.check(s.kind == coupler::TransportKind::mpmd || s.kind == coupler::TransportKind::split ||
-              !s.address_file.empty() || (s.kind == coupler::TransportKind::socket && s.port > 0),
-          "address_file", "is required for transport '" + kind + "'");
-  return s;
-}
-
-bool config_is_coupled(const std::filesystem::path& config_file) {
-  return common::config::Document::from_file(config_file).root("fluid").contains("coupling");
-}
-
 std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::Block root) {
   std::optional<common::config::Block> block =
       root.block("coupling")
@@ -102,7 +59,7 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
     return std::nullopt;
   common::config::Block& b = *block;
   CoupledFluidSettings s;
-  s.transport = read_transport_settings(
+  s.transport = coupler::read_transport_settings(
       b.block("transport").doc("how to reach the solid program").or_empty());
   s.location = read_location(
       b.block("location").doc("how the solid nodes are located in the fluid cells").or_empty());

@@ -14,10 +14,10 @@
 #include "fsi/common/program_rank.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/common/stderr_line.hpp"
+#include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 #include "fsi/solid/coupled_solid_driver.hpp"
-#include "fsi/solid/coupled_solid_settings.hpp"
 #include "fsi/solid/solid_run.hpp"
 
 namespace {
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       const std::vector<std::string> command_line(argv, argv + argc);
       // A `coupling:` block makes the scene coupled: FSI mode with the fluid program
       // (coupled_solid_driver.hpp); otherwise the standalone solid (solid_run.hpp).
-      const bool coupled = fsi::solid::config_is_coupled(options.config_file);
+      const bool coupled = fsi::coupler::config_is_coupled(options.config_file, "solid");
       driver_started = true;
       code = coupled ? fsi::solid::run_coupled_solid(options, command_line)
                      : fsi::solid::run_solid(options, command_line, MPI_COMM_WORLD);

@@ -19,6 +19,7 @@
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/common/summary_writer.hpp"
+#include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/partner_notice.hpp"
@@ -59,16 +60,6 @@ common::Mesh load_solid_mesh(const SolidConfig& config, const common::RunDirecto
       common::config_mesh_spec(config.mesh.file, config.mesh.size, config.mesh.parameters,
                                /*order=*/2, run.path()),
       comm);
-}
-
-/// What both programs must agree on, compared in the handshake (the fluid sets the same keys).
-coupler::SharedSettings shared_settings(double dt, const Configs& c) {
-  coupler::SharedSettings shared;
-  shared.set("dt", dt);
-  shared.set("end_time", c.solid.time.end_time);
-  shared.set("fluid_density", c.coupled.fluid_density);
-  shared.set("transport", std::string(coupler::transport_kind_name(c.coupled.transport.kind)));
-  return shared;
 }
 
 std::int64_t number_of_steps(const SolidTimeSettings& time, double dt) {
@@ -188,10 +179,13 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
     std::iota(ids.begin(), ids.end(), std::int64_t{0});
   }
   coupler::SolidCouplingSettings cs;
-  cs.shared = shared_settings(agreed.dt, c);
-  // Both programs must resume from the same step: a mismatch fails the handshake on both sides,
-  // naming both steps.
-  cs.shared.set("restart_step", restart ? restart->step : std::int64_t{0});
+  // What both programs must agree on, compared in the handshake. Both must resume from the same
+  // step: a mismatch fails the handshake on both sides, naming both steps.
+  cs.shared = coupler::shared_settings({.dt = agreed.dt,
+                                        .end_time = c.solid.time.end_time,
+                                        .fluid_density = c.coupled.fluid_density,
+                                        .transport = c.coupled.transport.kind,
+                                        .restart_step = restart ? restart->step : 0});
   coupler::SolidCoupling coupling(me, model.dim(), ids, cs);
 
   CoupledSolidRunSettings rs;

@@ -1,59 +1,9 @@
 // The solid.yaml `coupling:` block: each key is documented here, where it is read.
 #include "fsi/solid/coupled_solid_settings.hpp"
 
-#include "fsi/common/config_document.hpp"
+#include "fsi/coupler/coupling_config.hpp"
 
 namespace fsi::solid {
-namespace {
-
-/// The same keys as the fluid's coupling.transport (fluid/src/coupled_fluid_settings.cpp): the
-/// two programs read their own configs and cannot share a reader (fluid and solid never include
-/// each other); the handshake compares the transport kind.
-coupler::TransportSettings read_transport(common::config::Block b) {
-  coupler::TransportSettings s;
-  const std::string kind =
-      b.get<std::string>("kind")
-          .doc(
-              "how the programs find each other: mpmd (one mpirun job, fsirun's default), "
-              "split (one executable running both), mpi-port (two jobs, ompi-server), socket")
-          .one_of({"mpmd", "split", "mpi-port", "socket"})
-          .or_default("mpmd");
-  s.kind = coupler::parse_transport_kind(kind);
-  s.address_file = b.get<std::string>("address_file")
-                       .doc(
-                           "mpi-port / socket: the file through which the fluid publishes its "
-                           "address (relative to the working directory)")
-                       .or_default("");
-  s.host = b.get<std::string>("host")
-               .doc("socket: address to listen on / connect to")
-               .or_default(s.host);
-  s.port = b.get<int>("port")
-               .doc("socket: TCP port of fluid rank 0 (0: chosen by the system)")
-               .min(0)
-               .max(65535)
-               .or_default(s.port);
-  s.connect_timeout = b.get<double>("connect_timeout")
-                          .unit("s")
-                          .doc("wait at most this long for the partner to connect and answer")
-                          .positive()
-                          .or_default(s.connect_timeout);
-  s.exchange_timeout = b.get<double>("exchange_timeout")
-                           .unit("s")
-                           .doc("wait at most this long for any one message of a step")
-                           .positive()
-                           .or_default(s.exchange_timeout);
-  b.check(s.kind == coupler::TransportKind::mpmd || s.kind == coupler::TransportKind::split ||
-              !s.address_file.empty() || (s.kind == coupler::TransportKind::socket && s.port > 0),
-          "address_file", "is required for transport '" + kind + "'");
-  return s;
-}
-
-}  // namespace
-
-bool config_is_coupled(const std::filesystem::path& config_file) {
-  return common::config::Document::from_file(config_file).root("solid").contains("coupling");
-}
-
 std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::Block root) {
   std::optional<common::config::Block> block =
       root.block("coupling")
@@ -65,8 +15,8 @@ std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::
     return std::nullopt;
   common::config::Block& b = *block;
   CoupledSolidSettings s;
-  s.transport =
-      read_transport(b.block("transport").doc("how to reach the fluid program").or_empty());
+  s.transport = coupler::read_transport_settings(
+      b.block("transport").doc("how to reach the fluid program").or_empty());
   s.fluid_density = b.get<double>("fluid_density")
                         .unit("kg/m^3")
                         .doc(

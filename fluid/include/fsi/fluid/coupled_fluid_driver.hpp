@@ -8,7 +8,7 @@
 //   until the solid, which owns the end time, finalizes.
 //
 // The hook: fluid/app/main.cpp calls run_coupled_fluid() when the config has a `coupling:` block
-// (config_is_coupled, coupled_fluid_settings.hpp). The launcher is build/bin/fsirun.
+// (coupler::config_is_coupled, coupling_config.hpp). The launcher is build/bin/fsirun.
 //
 // Output (in the run directory shared with the solid program):
 //   fluid.xdmf/.h5      velocity, pressure every output.every steps;

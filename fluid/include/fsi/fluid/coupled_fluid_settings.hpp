@@ -1,10 +1,11 @@
 #pragma once
-// The `coupling:` block of a fluid.yaml: present means the scene is coupled (seed Algorithm 1) and
-// the fluid program runs its coupled driver (coupled_fluid_driver.hpp) instead of running alone.
+// The `coupling:` block of a fluid.yaml: present means the scene is coupled (Oks et al. 2022,
+// Algorithm 1) and the fluid program runs its coupled driver (coupled_fluid_driver.hpp) instead of
+// running alone.
 //
 //   coupling:
-//     transport: {kind: mpmd}            # mpmd (default) | split | mpi-port | socket (+ their
-//     keys) location: {outside: error}         # how solid nodes are located in the fluid cells
+//     transport: {kind: mpmd}            # coupler/coupling_config.hpp, the same as the solid's
+//     location: {outside: error}         # how solid nodes are located in the fluid cells
 //     flow_speed: 6.0                    # m/s, the largest speed the flow is expected to reach
 //     check_time_step: true              # refuse a fixed time.dt above a program's stable step
 //     stability_check_every: 100         # steps between checks of the convective limit
@@ -14,7 +15,6 @@
 // What the two programs must agree on (time step, end time, fluid density, transport) is not read
 // twice: each program puts its value into the handshake's SharedSettings, so a mismatch stops both
 // with a list of the differing keys.
-#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -50,11 +50,6 @@ struct CoupledFluidSettings {
   int force_harmonics = 10;
 };
 
-/// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that
-/// selects the coupled driver. Throws fsi::common::Error for an unreadable or malformed file (the
-/// same message the config reader would give).
-bool config_is_coupled(const std::filesystem::path& config_file);
-
 /// @brief Read the `coupling` block of the fluid config's root; std::nullopt when absent.
 /// Every key is documented where it is read (coupled_fluid_settings.cpp); errors name
 /// file:line:column and the key path.
@@ -64,9 +59,5 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
 /// fluid.yaml's keys and the coupled driver's `coupling` block (here, not beside the solver's
 /// reader, since the solver library cannot see the coupled one).
 common::config::Schema coupled_fluid_config_schema();
-
-/// @brief Read a `transport:` block into the coupler's struct (kind, address_file, host, port,
-/// connect_timeout, exchange_timeout). The solid's `coupling.transport` block has the same keys.
-coupler::TransportSettings read_transport_settings(common::config::Block transport);
 
 }  // namespace fsi::fluid

@@ -12,7 +12,7 @@
 // the step is kept), a non-finite velocity, a node faster than coupling.max_speed.
 //
 // The hook: solid/app/main.cpp calls run_coupled_solid() when the config has a `coupling:` block
-// (config_is_coupled, coupled_solid_settings.hpp).
+// (coupler::config_is_coupled, coupling_config.hpp).
 //
 // Output (in the run directory shared with the fluid program):
 //   solid.xdmf/.h5   displacement, velocity, von Mises stress, J every output.every steps;

@@ -4,7 +4,7 @@
 // own dynamics.
 //
 //   coupling:
-//     transport: {kind: mpmd}     # same keys as the fluid's coupling.transport
+//     transport: {kind: mpmd}     # coupler/coupling_config.hpp, the same as the fluid's
 //     fluid_density: 1000         # kg/m^3: rho_f, for the extra inertia (rho_s - rho_f) and the
 //                                 # flag force; the handshake checks it equals the fluid's density
 //     safety: 0.5                 # dt = safety * critical step (coupled_critical_step.hpp)
@@ -16,7 +16,6 @@
 // from `time:` (dt optional: absent means the agreed automatic step, coupled_time_step.hpp), the
 // recorded material points from `points:` (the first one is the run's tip: tip_x, tip_y), the
 // output intervals from `output:`.
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,10 +37,6 @@ struct CoupledSolidSettings {
   CouplingPointKind points = CouplingPointKind::nodes;  ///< where it meets the fluid
   int quadrature_degree = 4;  ///< of the cell rule whose points couple (points: quadrature)
 };
-
-/// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that
-/// selects the coupled driver. Throws fsi::common::Error for an unreadable or malformed file.
-bool config_is_coupled(const std::filesystem::path& config_file);
 
 /// @brief Read the `coupling` block of the solid config's root; std::nullopt when absent.
 /// Every key is documented where it is read (coupled_solid_settings.cpp).
