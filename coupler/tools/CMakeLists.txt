@@ -9,7 +9,7 @@ foreach(program fakefluid fakesolid solid-prescribed coupling-bench)
   string(REPLACE "-" "_" source ${program})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source}.cpp)
     add_executable(${program} ${source}.cpp program_support.cpp)
-    target_link_libraries(${program} PRIVATE fsi::coupler fsi_coupler_tools yaml-cpp)
+    target_link_libraries(${program} PRIVATE fsi::coupler fsi_coupler_tools)
   endif()
 endforeach()
 
