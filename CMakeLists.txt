@@ -4,6 +4,7 @@ project(immersed_fsi VERSION 0.1.0 LANGUAGES C CXX)
 # Immersed FSI for heart-valve simulation (after Oks et al. 2022).
 # One CMake library per top-level folder; dependencies point one way:
 #   common <- coupler <- {fluid, solid}
+#   common <- postprocess <- {fluid, solid}
 # fluid and solid never see each other.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -35,6 +36,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FsiDependencies)
 
 add_subdirectory(common)
+add_subdirectory(postprocess)
 add_subdirectory(coupler)
 add_subdirectory(fluid)
 add_subdirectory(solid)

@@ -257,7 +257,7 @@ void CoupledSolidLoop::advance() {
 }
 
 void CoupledSolidLoop::flag_force(std::span<const double> sent) {
-  // The flag's part of the body force (fluid/coupled_qoi_table.hpp): -sum f_s + (rho_f/rho_s)
+  // The flag's part of the body force (postprocess/coupled_series.hpp): -sum f_s + (rho_f/rho_s)
   // sum m a, with a = (u~^{n+1} - u~^n) / dt on the free unknowns.
   const int dim = model_.dim();
   const auto& mass = model_.lumped_mass();

@@ -8,8 +8,6 @@ if(NOT _fsi_scripts_done)
   add_subdirectory(${PROJECT_SOURCE_DIR}/scripts ${PROJECT_BINARY_DIR}/scripts)
 endif()
 
-fsi_add_gtest(NAME fsi_fluid_side SOURCES statistics_test.cpp qoi_table_test.cpp
-              LIBS fsi::fluid LABELS unit)
 fsi_add_gtest(NAME fsi_solid_side SOURCES extra_inertia_test.cpp critical_step_test.cpp
               LIBS fsi::solid LABELS unit)
 fsi_add_mpi_gtest(NAME fsi_time_step_agreement SOURCES time_step_agreement_test.cpp

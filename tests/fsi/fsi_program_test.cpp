@@ -15,7 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "fsi/fluid/coupled_qoi_table.hpp"
+#include "fsi/postprocess/qoi_table.hpp"
+#include "fsi/postprocess/solid_series.hpp"
 
 namespace {
 
@@ -62,12 +63,11 @@ ProgramRun fsirun(const std::string& name, const std::vector<std::string>& args,
 
 /// The last row of the solid's series: the tip displacement at the end of the run.
 std::array<double, 2> final_tip(const ProgramRun& run) {
-  const auto table = fsi::fluid::read_qoi_table(run.dir / "solid-qoi.csv");
+  const auto table = fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv");
   return {table.column("tip_x").back(), table.column("tip_y").back()};
 }
 
-bool all_finite(const fs::path& csv) {
-  const auto table = fsi::fluid::read_qoi_table(csv);
+bool all_finite(const fsi::postprocess::QoiTable& table) {
   for (const auto& column : table.columns) {
     for (double v : column) {
       if (!std::isfinite(v))
@@ -102,9 +102,9 @@ void expect_reference_tip(int fluid_ranks, const std::string& points = "nodes") 
   }
   const ProgramRun run = fsirun("regression_" + points + "_np" + std::to_string(fluid_ranks), args);
   ASSERT_EQ(run.status, 0) << run.output;
-  const auto ref = fsi::fluid::read_qoi_table(env_path("FSI_SOURCE_DIR") / "tests" / "fsi" /
-                                              "reference" / reference);
-  const auto got = fsi::fluid::read_qoi_table(run.dir / "solid-qoi.csv");
+  const auto ref = fsi::postprocess::read_qoi_table(env_path("FSI_SOURCE_DIR") / "tests" / "fsi" /
+                                                    "reference" / reference);
+  const auto got = fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv");
   const auto& t = got.column("time");
   for (std::size_t r = 0; r < ref.rows(); ++r) {
     const double step = ref.column("step")[r];
@@ -219,8 +219,8 @@ void expect_mirrored_motion(const std::string& points) {
   // 3e-14 (forces) after 500 steps, relative to each row's own size. 1e-9 (the regression's, above)
   // leaves room for other compilers, while tip_y itself is 7e-3 of the displacement at step 500, so
   // a one-sided bias of a millionth of it is caught.
-  const auto a = fsi::fluid::read_qoi_table(original.dir / "solid-qoi.csv");
-  const auto b = fsi::fluid::read_qoi_table(mirrored.dir / "solid-qoi.csv");
+  const auto a = fsi::postprocess::read_solid_series(original.dir / "solid-qoi.csv");
+  const auto b = fsi::postprocess::read_solid_series(mirrored.dir / "solid-qoi.csv");
   ASSERT_EQ(a.rows(), b.rows());
   ASSERT_GT(a.rows(), 10u);
   double largest_y = 0, scale = 0;  // the run's largest displacement: early rows are ~0
@@ -235,8 +235,8 @@ void expect_mirrored_motion(const std::string& points) {
   // The check has teeth only if the flag moves sideways at all in 500 steps.
   EXPECT_GT(largest_y, 1e-3 * std::abs(a.column("tip_x").back())) << "tip_y stays ~0";
 
-  const auto fa = fsi::fluid::read_qoi_table(original.dir / "qoi.csv");
-  const auto fb = fsi::fluid::read_qoi_table(mirrored.dir / "qoi.csv");
+  const auto fa = fsi::postprocess::read_qoi_table(original.dir / "qoi.csv");
+  const auto fb = fsi::postprocess::read_qoi_table(mirrored.dir / "qoi.csv");
   ASSERT_EQ(fa.rows(), fb.rows());
   double force_scale = 0;
   for (std::size_t r = 0; r < fa.rows(); ++r)
@@ -272,8 +272,8 @@ TEST(FsiStability, UncheckedStepAboveTheCriticalStepStopsWithADiagnosisNotNaN) {
                                                                 "coupling.check_time_step=false"});
   EXPECT_NE(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("unstable at dt = 0.0005 s"), std::string::npos) << run.output;
-  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
-  EXPECT_TRUE(all_finite(run.dir / "fluid-qoi.csv"));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv")));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_qoi_table(run.dir / "fluid-qoi.csv")));
 }
 
 void expect_stable_run(const std::string& name, const std::vector<std::string>& sets) {
@@ -284,8 +284,8 @@ void expect_stable_run(const std::string& name, const std::vector<std::string>& 
   }
   const ProgramRun run = fsirun(name, args);
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
-  EXPECT_TRUE(all_finite(run.dir / "qoi.csv"));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv")));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_qoi_table(run.dir / "qoi.csv")));
   const auto tip = final_tip(run);
   // The flag is pushed downstream and stays within its own length of where it started.
   EXPECT_GT(std::hypot(tip[0], tip[1]), 0.0) << run.output;
@@ -350,8 +350,8 @@ TEST(FsiStability, QuadratureCouplingUncheckedStepAboveTheLimitStopsWithADiagnos
   EXPECT_NE(run.output.find("the explicit coupling is unstable at dt = 0.00032 s"),
             std::string::npos)
       << run.output;
-  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
-  EXPECT_TRUE(all_finite(run.dir / "fluid-qoi.csv"));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv")));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_qoi_table(run.dir / "fluid-qoi.csv")));
 }
 
 TEST(FsiStability, QuadratureCouplingStiffAndDenseFlagsRunWithTheAutomaticStep) {
@@ -376,13 +376,13 @@ TEST(FsiStability, StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCel
   const ProgramRun run =
       fsirun("strong_deformation", {"--set", "solid.material.mu=2.0e3", "--set",
                                     "solid.material.lambda=8.0e3", "--set", "time.end_time=1.0"});
-  const auto table = fsi::fluid::read_qoi_table(run.dir / "solid-qoi.csv");
+  const auto table = fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv");
   double largest = 0.0;
   for (std::size_t i = 0; i < table.rows(); ++i) {
     largest = std::max(largest, std::hypot(table.column("tip_x")[i], table.column("tip_y")[i]));
   }
   EXPECT_GT(largest, 0.1) << "the tip moved at most " << largest << " m: no strong deformation";
-  EXPECT_TRUE(all_finite(run.dir / "solid-qoi.csv"));
+  EXPECT_TRUE(all_finite(fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv")));
   if (run.status != 0) {
     EXPECT_EQ(run.status, 1) << "a clean stop (user-level error), not a crash:\n" << run.output;
     EXPECT_NE(run.output.find("solid: error: step "), std::string::npos) << run.output;
@@ -435,7 +435,7 @@ TEST(Fsirun, RefusesAnUnknownSceneListingTheKnownOnes) {
 /// A run directory as a coupled run leaves it, as far as fsi-statistics reads it: the resolved
 /// fluid config (its coupling block) and qoi.csv. The tip: 34.38 mm at 5.3 Hz (FSI3's uy); the
 /// lift: 2.22 + 149.78 sin at the tip's frequency plus a 45 N tone at 110.7 Hz, the kind of
-/// content the immersed coupling adds to forces (fluid/coupled_statistics.hpp).
+/// content the immersed coupling adds to forces (postprocess/periodic_statistics.hpp).
 fs::path synthetic_run_directory(const std::string& name, bool ended = true, int first_row = 0,
                                  int last_row = 6000) {
   const fs::path dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;

@@ -16,7 +16,8 @@
 //   qoi.csv             at the end: time, tip displacements, total drag and lift on the body
 //                       (rigid part + flag, coupled_body_force.hpp), joined with the solid's
 //                       solid-qoi.csv (the solid writes it completely before it finalizes);
-//   summary.yaml        tip_x_mean ... lift_amplitude (coupled_statistics.hpp), wall_time_s,
+//   summary.yaml        tip_x_mean ... lift_amplitude (postprocess/run_statistics.hpp),
+//   wall_time_s,
 //                       steps, dt, nodes, ranks, timings, and <key>_error against the reference.
 #include <string>
 #include <vector>

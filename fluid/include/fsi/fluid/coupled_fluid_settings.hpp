@@ -11,11 +11,11 @@
 //     stability_check_every: 100         # steps between checks of the convective limit
 //     forces: {name: body, boundaries: [cylinder]}  # rigid part of the body: drag/lift
 //     reference: {tip_x_mean: -2.69e-3, ...}        # printed beside the results, errors in summary
+//     periodic_tolerance: 0.02, force_harmonics: 10 # the statistics (statistics_settings.hpp)
 //
 // What the two programs must agree on (time step, end time, fluid density, transport) is not read
 // twice: each program puts its value into the handshake's SharedSettings, so a mismatch stops both
 // with a list of the differing keys.
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +23,7 @@
 #include "fsi/common/config_block.hpp"
 #include "fsi/common/config_reference.hpp"
 #include "fsi/coupler/settings.hpp"
+#include "fsi/postprocess/statistics_settings.hpp"
 
 namespace fsi::fluid {
 
@@ -39,15 +40,9 @@ struct CoupledFluidSettings {
   /// Boundary tags of the rigid part of the immersed body (e.g. the cylinder); empty: none.
   /// Its reaction is added to the flag's hydrodynamic force (coupled_body_force.hpp).
   std::vector<std::string> body_boundaries;
-  /// Reference values (summary key -> value) printed beside the results; `<key>_error` in summary.
-  std::map<std::string, double> reference;
-  /// Periodic statistics: relative agreement of the last two periods' amplitudes with the two
-  /// before, for the state to count as periodic (Turek-Hron statistics, coupled_statistics.hpp);
-  /// filtered forces compare their amplitude over the tip's window with the window before.
-  double periodic_tolerance = 0.02;
-  /// Drag and lift statistics from their first N harmonics of the tip's y frequency over the
-  /// tip's periodic window (0: from the raw signal like the displacement; coupled_statistics.hpp).
-  int force_harmonics = 10;
+  /// How the run's periodic statistics are taken: periodic_tolerance, force_harmonics and
+  /// reference (read by postprocess, statistics_settings.hpp).
+  postprocess::StatisticsSettings statistics;
 };
 
 /// @brief Read the `coupling` block of the fluid config's root; std::nullopt when absent.

@@ -1,4 +1,6 @@
-// Reading qoi.csv files back and resampling (fluid/coupled_qoi_table.hpp).
+// Reading qoi.csv files back and resampling (postprocess/qoi_table.hpp).
+#include "fsi/postprocess/qoi_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 #include <fstream>
 
 #include "fsi/common/error.hpp"
-#include "fsi/fluid/coupled_qoi_table.hpp"
 
 namespace {
 
@@ -20,7 +21,7 @@ std::filesystem::path write(const std::string& name, const std::string& text) {
 
 std::string error_of(const std::filesystem::path& file) {
   try {
-    fsi::fluid::read_qoi_table(file);
+    fsi::postprocess::read_qoi_table(file);
   } catch (const fsi::common::Error& e) {
     return e.what();
   }
@@ -29,7 +30,7 @@ std::string error_of(const std::filesystem::path& file) {
 
 TEST(QoiTable, ReadsColumnsByName) {
   const auto file = write("good.csv", "time,tip_x,flag_lift\n0,0,nan\n0.5,1.5e-3,-2\n1,inf,3\n");
-  const auto table = fsi::fluid::read_qoi_table(file);
+  const auto table = fsi::postprocess::read_qoi_table(file);
   ASSERT_EQ(table.rows(), 3u);
   EXPECT_EQ(table.column("tip_x")[1], 1.5e-3);
   EXPECT_TRUE(std::isnan(table.column("flag_lift")[0]));
@@ -58,7 +59,7 @@ TEST(QoiTable, ErrorsNameTheFileLineAndColumn) {
 TEST(QoiTable, ResampleIsExactForLinearDataAndHoldsTheEnds) {
   const std::vector<double> t{0.0, 0.1, 0.3, 0.6}, y{1.0, 2.0, 4.0, 7.0};  // y = 1 + 10 t
   const std::vector<double> at{-1.0, 0.0, 0.05, 0.3, 0.45, 0.6, 2.0};
-  const auto out = fsi::fluid::resample(t, y, at);
+  const auto out = fsi::postprocess::resample(t, y, at);
   const std::vector<double> expected{1.0, 1.0, 1.5, 4.0, 5.5, 7.0, 7.0};
   ASSERT_EQ(out.size(), expected.size());
   // Linear interpolation of linear data: exact up to the rounding of s = (a - t_k) / (t_k+1 - t_k).

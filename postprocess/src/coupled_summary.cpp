@@ -1,19 +1,20 @@
 // Joining the fluid's and the solid's series, periodic statistics, summary.yaml and the table of
-// results beside the reference (see coupled_fluid_summary.hpp and coupled_qoi_table.hpp).
-#include "coupled_fluid_summary.hpp"
+// results beside the reference (coupled_summary.hpp).
+#include "fsi/postprocess/coupled_summary.hpp"
 
 #include <sstream>
 
-#include "fsi/common/config_document.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/common/qoi_writer.hpp"
 #include "fsi/common/summary_writer.hpp"
-#include "fsi/fluid/coupled_qoi_table.hpp"
-#include "fsi/fluid/coupled_run_statistics.hpp"
+#include "fsi/postprocess/coupled_series.hpp"
+#include "fsi/postprocess/qoi_table.hpp"
+#include "fsi/postprocess/run_statistics.hpp"
+#include "fsi/postprocess/solid_summary.hpp"
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 namespace {
 
 void write_joined(const std::filesystem::path& file, const QoiTable& s) {
@@ -25,28 +26,8 @@ void write_joined(const std::filesystem::path& file, const QoiTable& s) {
   }
 }
 
-/// Copy the solid's own summary keys (its timings, sizes) with their names unchanged.
-void merge_solid_summary(const std::filesystem::path& file, common::SummaryWriter& summary) {
-  if (!std::filesystem::exists(file))
-    return;
-  const auto doc = common::config::Document::from_file(file);
-  const common::config::Block root = doc.root("solid-summary");
-  for (const char* key :
-       {"solid_step_s", "solid_coupling_s", "solid_coupling_points_s", "solid_output_s",
-        "solid_wall_time_s", "solid_critical_step", "solid_wave_speed", "solid_min_size",
-        "solid_density", "extra_inertia_relaxation", "solid_volume_ratio", "solid_j_min",
-        "solid_j_max"}) {
-    if (auto v = root.get<double>(key).optional())
-      summary.set(key, *v);
-  }
-  for (const char* key : {"solid_nodes", "solid_cells", "solid_ranks"}) {
-    if (auto v = root.get<int>(key).optional())
-      summary.set(key, *v);
-  }
-}
-
 void write_summary_on_rank0(const CoupledRunFacts& f) {
-  const CoupledFluidSettings& settings = *f.settings;
+  const StatisticsSettings& settings = *f.settings;
   const QoiTable series = join_coupled_series(f.run_dir);
   write_joined(f.run_dir / "qoi.csv", series);
 
@@ -95,4 +76,4 @@ void write_coupled_summary(MPI_Comm comm, const CoupledRunFacts& facts) {
   common::collective_check(comm, ok, message);
 }
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess

@@ -1,4 +1,6 @@
-// The periodic-state statistics of coupled runs (fluid/coupled_statistics.hpp).
+// The periodic-state statistics of coupled runs (postprocess/periodic_statistics.hpp).
+#include "fsi/postprocess/periodic_statistics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,12 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "fsi/fluid/coupled_statistics.hpp"
-
 namespace {
 
-using fsi::fluid::harmonic_signal_statistics;
-using fsi::fluid::periodic_signal_statistics;
+using fsi::postprocess::harmonic_signal_statistics;
+using fsi::postprocess::periodic_signal_statistics;
 
 struct Signal {
   std::vector<double> t, y;
@@ -112,7 +112,7 @@ TEST(PeriodicStatistics, ConstantAndNonFiniteSignalsAreRefusedWithAReason) {
 // Harmonic statistics of forces, over the tip's periods. The tip: uy = 34.38 mm sin(2 pi 5.3 t),
 // FSI3's reference. The "lift": FSI3's reference mean and amplitude plus a third harmonic, and two
 // tones near 110 and 123 Hz of 45 and 40 N like those the immersed coupling puts into the forces
-// (coupled_statistics.hpp), which are not harmonics of 5.3 Hz.
+// (periodic_statistics.hpp), which are not harmonics of 5.3 Hz.
 constexpr double kTipFrequency = 5.3;
 double tip_y(double t) {
   return 34.38e-3 * std::sin(2 * kPi * kTipFrequency * t);

@@ -1,6 +1,6 @@
 // fsi-statistics RUN_DIR... [--set coupling.KEY=VALUE]...
 // Re-analyse a coupled run: the periodic statistics of its series (tip displacement, drag, lift;
-// coupled_run_statistics.hpp) under the coupling settings of its fluid.config.resolved.yaml,
+// run_statistics.hpp) under the coupling settings of its fluid.config.resolved.yaml,
 // changed by --set (e.g. coupling.force_harmonics=0 for the raw forces, or
 // coupling.periodic_tolerance=0.05). Prints the table and writes statistics.yaml into the last
 // RUN_DIR, with the settings it used; the runs' summary.yaml files are left as they were.
@@ -20,14 +20,15 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/stderr_line.hpp"
 #include "fsi/common/summary_writer.hpp"
-#include "fsi/fluid/coupled_fluid_settings.hpp"
-#include "fsi/fluid/coupled_qoi_table.hpp"
-#include "fsi/fluid/coupled_run_statistics.hpp"
+#include "fsi/postprocess/coupled_series.hpp"
+#include "fsi/postprocess/qoi_table.hpp"
+#include "fsi/postprocess/run_statistics.hpp"
+#include "fsi/postprocess/statistics_settings.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using fsi::fluid::QoiTable;
+using fsi::postprocess::QoiTable;
 
 constexpr const char* kUsage =
     "usage: fsi-statistics RUN_DIR... [--set coupling.KEY=VALUE]...\n"
@@ -38,8 +39,8 @@ constexpr const char* kUsage =
 
 /// One part's series: qoi.csv once the run has ended, else the two programs' series joined.
 QoiTable part_series(const fs::path& dir) {
-  return fs::exists(dir / "qoi.csv") ? fsi::fluid::read_qoi_table(dir / "qoi.csv")
-                                     : fsi::fluid::join_coupled_series(dir);
+  return fs::exists(dir / "qoi.csv") ? fsi::postprocess::read_qoi_table(dir / "qoi.csv")
+                                     : fsi::postprocess::join_coupled_series(dir);
 }
 
 /// `earlier` followed by `later`: earlier's rows before later's first time, then all of later's.
@@ -62,6 +63,27 @@ QoiTable append_part(const QoiTable& earlier, const QoiTable& later) {
   return out;
 }
 
+/// The statistics keys of a run's resolved fluid config, changed by the --set overrides.
+fsi::postprocess::StatisticsSettings read_settings(const fs::path& config_file,
+                                                   const std::vector<std::string>& overrides) {
+  namespace config = fsi::common::config;
+  const auto doc = config::Document::from_file(config_file, overrides);
+  const config::Block root = doc.root("fluid");
+  FSI_CHECK(root.contains("coupling"),
+            config_file.string() << " has no top-level 'coupling' block: not a coupled run");
+  // Only the statistics keys of the coupling block are read here; the others are the fluid's.
+  const auto settings =
+      fsi::postprocess::read_statistics_settings(root.block("coupling").required());
+  // The overrides alone, where every key must be a statistics key: a mistyped --set key is refused
+  // with a "did you mean" (finish() on the whole coupling block would refuse the fluid's keys).
+  const auto overridden =
+      config::Document::from_string("coupling: {}\n", config_file.string(), overrides);
+  const config::Block overridden_root = overridden.root("fluid");
+  (void)fsi::postprocess::read_statistics_settings(overridden_root.block("coupling").required());
+  overridden_root.finish();
+  return settings;
+}
+
 int run(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
     std::cout << kUsage;
@@ -82,16 +104,11 @@ int run(const std::vector<std::string>& args) {
   }
   FSI_CHECK(!parts.empty(), "no run directory given\n" << kUsage);
   const fs::path dir = parts.back();
-  const fs::path config = dir / "fluid.config.resolved.yaml";
-  FSI_CHECK(fs::exists(config),
-            config.string() << " not found: RUN_DIR must be the run directory of a coupled run");
-  const auto doc = fsi::common::config::Document::from_file(config, overrides);
-  const fsi::common::config::Block root = doc.root("fluid");
-  const auto settings = fsi::fluid::read_coupled_fluid_settings(root);
-  FSI_CHECK(settings.has_value(), config.string()
-                                      << " has no top-level 'coupling' block: not a coupled run");
-  // Only the coupling block is read here: finish() on it alone refuses a mistyped --set key.
-  root.block("coupling").required().finish();
+  const fs::path config_file = dir / "fluid.config.resolved.yaml";
+  FSI_CHECK(fs::exists(config_file), config_file.string()
+                                         << " not found: RUN_DIR must be the run directory of a "
+                                            "coupled run");
+  const fsi::postprocess::StatisticsSettings settings = read_settings(config_file, overrides);
 
   QoiTable series = part_series(parts.front());
   for (std::size_t p = 1; p < parts.size(); ++p)
@@ -99,13 +116,13 @@ int run(const std::vector<std::string>& args) {
 
   fsi::common::SummaryWriter summary;
   // What these statistics were taken with, so that a table built from the file can say so.
-  summary.set("force_harmonics", settings->force_harmonics);
-  summary.set("periodic_tolerance", settings->periodic_tolerance);
+  summary.set("force_harmonics", settings.force_harmonics);
+  summary.set("periodic_tolerance", settings.periodic_tolerance);
   std::string sets;
   for (const auto& o : overrides) sets += (sets.empty() ? "" : " ") + o;
   summary.set("overrides", sets);
   summary.set("parts", static_cast<int>(parts.size()));
-  const auto statistics = fsi::fluid::summarise_run_statistics(series, *settings, summary);
+  const auto statistics = fsi::postprocess::summarise_run_statistics(series, settings, summary);
   summary.set("periodic", statistics.all_periodic);
   summary.write(MPI_COMM_SELF, dir / "statistics.yaml");
   std::cout << "  quantity              this run    reference     error\n"

@@ -1,5 +1,5 @@
 // Reading the programs' qoi.csv files back, and resampling one series onto another's times.
-#include "fsi/fluid/coupled_qoi_table.hpp"
+#include "fsi/postprocess/qoi_table.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,7 +9,7 @@
 
 #include "fsi/common/error.hpp"
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 namespace {
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -110,4 +110,4 @@ std::vector<double> resample(std::span<const double> t, std::span<const double> 
   return out;
 }
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess

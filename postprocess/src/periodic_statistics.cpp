@@ -1,5 +1,5 @@
-// Periodic-state statistics of a coupled run's signals (see coupled_statistics.hpp for the rules).
-#include "fsi/fluid/coupled_statistics.hpp"
+// Periodic-state statistics of a coupled run's signals (see periodic_statistics.hpp for the rules).
+#include "fsi/postprocess/periodic_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include "fsi/common/error.hpp"
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 namespace {
 
 /// Extremum of the parabola through samples i-1, i, i+1 (non-uniform t allowed); the sample itself
@@ -325,4 +325,4 @@ PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
   return out;
 }
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess

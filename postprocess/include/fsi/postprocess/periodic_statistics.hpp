@@ -1,6 +1,6 @@
 #pragma once
 // Statistics of the periodic state of a coupled run, as Turek & Hron define them
-// (shared/reference/turek_hron.yaml): over the last full periods of a signal,
+// (Turek & Hron 2006; docs/validation.md): over the last full periods of a signal,
 //   mean = (max + min) / 2,  amplitude = (max - min) / 2,  frequency = 1 / period.
 //
 // The window is detected, never hand-picked:
@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 
 struct PeriodicSettings {
   double tolerance = 0.02;   ///< relative agreement of period amplitudes (step 3)
@@ -83,4 +83,4 @@ PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> base_crossings,
                                                     const HarmonicSettings& settings = {});
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "coupled_fluid_summary.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
 #include "fsi/common/reductions.hpp"
 #include "fsi/fluid/fluid_checkpoint.hpp"
+#include "fsi/postprocess/coupled_series.hpp"
 
 namespace fsi::fluid {
 namespace {
@@ -54,7 +54,7 @@ CoupledFluidLoop::CoupledFluidLoop(FluidSolver& solver, coupler::FluidCoupling& 
                            : std::move(force)),
       max_speed_(speed_bound(solver)),
       fields_(solver.mesh(), run.path(), "fluid"),
-      series_(solver.mesh().comm, run.path() / kFluidSeriesFile,
+      series_(solver.mesh().comm, run.path() / postprocess::kFluidSeriesFile,
               {"time", "body_drag", "body_lift", "kinetic_energy"}),
       // Plain progress lines, never a live bar: the two programs share one terminal, and mpirun
       // gives each a pty, so a bar from each would overwrite the other's.

@@ -1,5 +1,5 @@
-// Periodic statistics of a coupled run's series (coupled_run_statistics.hpp).
-#include "fsi/fluid/coupled_run_statistics.hpp"
+// Periodic statistics of a coupled run's series (run_statistics.hpp).
+#include "fsi/postprocess/run_statistics.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,16 +10,10 @@
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/log.hpp"
-#include "fsi/fluid/coupled_statistics.hpp"
+#include "fsi/postprocess/periodic_statistics.hpp"
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 namespace {
-
-/// Append a column to a table being built.
-void add_column(QoiTable& table, std::string name, std::vector<double> values) {
-  table.names.push_back(std::move(name));
-  table.columns.push_back(std::move(values));
-}
 
 /// Display unit of a summary key: mm for displacements, N for forces, Hz for frequencies.
 std::pair<double, const char*> display_unit(const std::string& key) {
@@ -32,7 +26,7 @@ std::pair<double, const char*> display_unit(const std::string& key) {
 
 /// Statistics of one signal into the summary, and its table rows.
 void summarise_signal(const std::string& signal, const PeriodicSignalStatistics& st,
-                      const CoupledFluidSettings& settings, common::SummaryWriter& summary,
+                      const StatisticsSettings& settings, common::SummaryWriter& summary,
                       std::ostringstream& table, bool& all_periodic) {
   summary.set(signal + "_periodic", st.periodic);
   all_periodic = all_periodic && st.periodic;
@@ -67,12 +61,12 @@ void summarise_signal(const std::string& signal, const PeriodicSignalStatistics&
 }
 
 /// The statistics of drag or lift: from their first force_harmonics harmonics of the tip's y
-/// frequency over the tip's window (coupled_statistics.hpp says why) when `tip_y` is given; by
+/// frequency over the tip's window (periodic_statistics.hpp says why) when `tip_y` is given; by
 /// the displacement's rules on the raw signal when it is null.
 PeriodicSignalStatistics force_statistics(const std::string& signal, const std::vector<double>& t,
                                           const std::vector<double>& y,
                                           const PeriodicSignalStatistics* tip_y,
-                                          const CoupledFluidSettings& settings,
+                                          const StatisticsSettings& settings,
                                           common::SummaryWriter& summary) {
   if (tip_y == nullptr) {
     PeriodicSettings raw;
@@ -94,57 +88,7 @@ PeriodicSignalStatistics force_statistics(const std::string& signal, const std::
 
 }  // namespace
 
-QoiTable join_coupled_series(const std::filesystem::path& dir) {
-  const QoiTable fluid = read_qoi_table(dir / kFluidSeriesFile);
-  QoiTable out;
-  out.file = dir / kFluidSeriesFile;  // errors about the joined table name the fluid's series
-  std::vector<double> t = fluid.column("time");
-  std::vector<double> drag = fluid.column("body_drag"), lift = fluid.column("body_lift");
-  std::vector<double> body_drag = drag, body_lift = lift;
-  const auto solid_file = dir / kSolidSeriesFile;
-  if (!std::filesystem::exists(solid_file)) {
-    common::log::warning(
-        "no ", solid_file.string(),
-        ": the solid wrote its series elsewhere (give both programs the same --output);"
-        " drag and lift below are the rigid part's only, no tip displacement");
-    add_column(out, "time", t);
-    add_column(out, "drag", drag);
-    add_column(out, "lift", lift);
-  } else {
-    const QoiTable solid = read_qoi_table(solid_file);
-    // The solid records its last step too, so an ended run's series spans the fluid's; a run
-    // still going or stopped holds at least its first row (a resumed one, its first record).
-    FSI_CHECK(solid.rows() >= 1, solid_file.string() << ": no rows (expected the solid's series)");
-    const std::vector<double>& ts = solid.column("time");
-    // A run still going may have written the fluid's row of a step before the solid's: keep the
-    // fluid's times the solid's series covers, instead of holding the solid's last value.
-    std::size_t rows = 0;
-    while (rows < t.size() && t[rows] <= ts.back() + 1e-12 * std::abs(ts.back())) ++rows;
-    for (auto* column : {&t, &drag, &lift, &body_drag, &body_lift}) column->resize(rows);
-    add_column(out, "time", t);
-    // The tip columns exist only when the solid names a point (solid.yaml `points:`); a scene
-    // without one still gets its forces.
-    if (solid.has("tip_x") && solid.has("tip_y")) {
-      add_column(out, "tip_x", resample(ts, solid.column("tip_x"), t));
-      add_column(out, "tip_y", resample(ts, solid.column("tip_y"), t));
-    }
-    const auto flag_drag = resample(ts, solid.column("flag_drag"), t);
-    const auto flag_lift = resample(ts, solid.column("flag_lift"), t);
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      drag[i] += flag_drag[i];
-      lift[i] += flag_lift[i];
-    }
-    add_column(out, "drag", drag);
-    add_column(out, "lift", lift);
-    add_column(out, "flag_drag", flag_drag);
-    add_column(out, "flag_lift", flag_lift);
-  }
-  add_column(out, "body_drag", body_drag);
-  add_column(out, "body_lift", body_lift);
-  return out;
-}
-
-RunStatistics summarise_run_statistics(const QoiTable& series, const CoupledFluidSettings& settings,
+RunStatistics summarise_run_statistics(const QoiTable& series, const StatisticsSettings& settings,
                                        common::SummaryWriter& summary) {
   RunStatistics out;
   std::ostringstream table;
@@ -183,4 +127,4 @@ RunStatistics summarise_run_statistics(const QoiTable& series, const CoupledFlui
   return out;
 }
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess

@@ -1,7 +1,8 @@
 #pragma once
-// The end of a coupled run on the fluid side: join the two programs' series into qoi.csv, take
-// the periodic statistics, write summary.yaml and print the results beside the reference.
-// Private to the fluid's coupled driver.
+// The end of a coupled run (the fluid program calls it once both programs have finished): join the
+// two programs' series into qoi.csv (coupled_series.hpp), take the periodic statistics
+// (run_statistics.hpp), write summary.yaml with the solid's own keys (solid_summary.hpp) and print
+// the results beside the reference.
 #include <mpi.h>
 
 #include <cstdint>
@@ -10,10 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "fsi/fluid/coupled_fluid_settings.hpp"
-#include "fsi/fluid/coupled_run_statistics.hpp"  // the run directory's file names
+#include "fsi/postprocess/statistics_settings.hpp"
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 
 /// @brief What the fluid program knows about the finished run.
 struct CoupledRunFacts {
@@ -28,7 +28,7 @@ struct CoupledRunFacts {
   std::int64_t nodes = 0, cells = 0;
   int ranks = 0;
   std::vector<std::pair<std::string, double>> timings;  ///< summary key (s) -> seconds
-  const CoupledFluidSettings* settings = nullptr;
+  const StatisticsSettings* settings = nullptr;
 };
 
 /// @brief Rank 0 joins fluid-qoi.csv with solid-qoi.csv into qoi.csv, computes the statistics,
@@ -38,4 +38,4 @@ struct CoupledRunFacts {
 /// @note Collective over comm.
 void write_coupled_summary(MPI_Comm comm, const CoupledRunFacts& facts);
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess

@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "coupled_fluid_loop.hpp"
-#include "coupled_fluid_summary.hpp"
 #include "fsi/common/config_document.hpp"
 #include "fsi/common/distributed_mesh.hpp"
 #include "fsi/common/error.hpp"
@@ -25,6 +24,7 @@
 #include "fsi/fluid/coupled_time_step.hpp"
 #include "fsi/fluid/fluid_checkpoint.hpp"
 #include "fsi/fluid/fluid_config.hpp"
+#include "fsi/postprocess/coupled_summary.hpp"
 
 namespace fsi::fluid {
 namespace {
@@ -188,7 +188,7 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   loop.run();
   common::log::info("timings:\n", timers.table(comm));
 
-  CoupledRunFacts facts;
+  postprocess::CoupledRunFacts facts;
   facts.run_dir = run.path();
   facts.scene = cli.config_file.parent_path().filename().string();
   facts.command_line = joined(command_line);
@@ -201,8 +201,8 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   facts.cells = mesh.num_global_cells;
   facts.ranks = common::comm_size(comm);
   facts.timings = summary_timings(timers, coupling, comm);
-  facts.settings = &configs.coupled;
-  write_coupled_summary(comm, facts);
+  facts.settings = &configs.coupled.statistics;
+  postprocess::write_coupled_summary(comm, facts);
   return 0;
 }
 
