@@ -12,7 +12,8 @@ file(GLOB _coupled_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/coupled
 
 add_library(fsi_fluid_solver STATIC ${_solver_src})
 target_include_directories(fsi_fluid_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fsi_fluid_solver PUBLIC fsi::common)
+# The shedding analysis is fsi::postprocess's periodic statistics.
+target_link_libraries(fsi_fluid_solver PUBLIC fsi::common fsi::postprocess)
 # Pressure solvers: CHOLMOD (sparse direct, rank 0) and hypre (BoomerAMG + PCG, distributed).
 target_link_libraries(fsi_fluid_solver PUBLIC fsi_dep::suitesparse fsi_dep::hypre)
 

@@ -30,9 +30,7 @@ double refined_extremum(std::span<const double> t, std::span<const double> y, st
   return maximum ? std::max(value, y[i]) : std::min(value, y[i]);
 }
 
-struct Range {
-  double min = 0.0, max = 0.0;
-};
+using Range = SignalRange;
 
 /// Refined extrema of the samples with t in [t_begin, t_end].
 Range range_between(std::span<const double> t, std::span<const double> y, double t_begin,
@@ -171,6 +169,12 @@ Range reconstructed_range(const HarmonicFit& fit, double a, double b, int points
 
 }  // namespace
 
+SignalRange window_range(std::span<const double> t, std::span<const double> y, double t_begin,
+                         double t_end) {
+  FSI_ASSERT(t.size() == y.size(), "t has " << t.size() << " samples, y " << y.size());
+  return range_between(t, y, t_begin, t_end);
+}
+
 PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> y,
                                                     const PeriodicSettings& settings) {
@@ -196,8 +200,8 @@ PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
   out.crossings = crossings;
   if (out.periods < settings.window_periods) {
     std::ostringstream os;
-    os << "only " << out.periods << " full period(s) found, " << settings.window_periods
-       << " needed: run longer";
+    os << "found " << out.periods << " full period(s), need " << settings.window_periods
+       << ": run longer";
     out.reason = os.str();
     return out;
   }

@@ -5,6 +5,8 @@ target_link_libraries(fsi_fluid_test_support PUBLIC fsi_fluid_solver)
 target_include_directories(fsi_fluid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 fsi_add_gtest(NAME fluid_tableau SOURCES test_butcher_tableau.cpp LIBS fsi_fluid_solver LABELS unit)
+fsi_add_gtest(NAME fluid_periodic_analysis SOURCES test_periodic_analysis.cpp LIBS fsi_fluid_solver
+              LABELS unit)
 target_sources(fsi_fluid_test_support PRIVATE taylor_green.cpp)
 fsi_add_mpi_gtest(NAME fluid_convergence SOURCES test_convergence.cpp LIBS fsi_fluid_test_support
                   RANKS 1 LABELS unit)

@@ -12,7 +12,8 @@ fsi_add_gtest(NAME solid_newton SOURCES test_newton.cpp LIBS fsi_solid_test_supp
 fsi_add_gtest(NAME solid_fsi_mode SOURCES test_fsi_mode.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_coupling_points SOURCES test_coupling_points.cpp LIBS fsi_solid_test_support
               LABELS unit)
-fsi_add_gtest(NAME solid_periodic_statistics SOURCES test_periodic_statistics.cpp LIBS fsi::solid
+fsi_add_gtest(NAME solid_periodic_statistics
+              SOURCES test_periodic_statistics.cpp test_periodic_statistics_unchanged.cpp LIBS fsi::solid
               LABELS unit)
 fsi_add_gtest(NAME solid_bad_input SOURCES test_bad_input.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_extremes SOURCES test_extremes.cpp LIBS fsi_solid_test_support LABELS unit)

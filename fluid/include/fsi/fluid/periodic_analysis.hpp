@@ -1,10 +1,9 @@
 #pragma once
-// Statistics of a periodic flow (vortex shedding) over periods detected from the signal itself.
+// Statistics of a periodic flow (vortex shedding) over periods detected from the signal itself, by
+// the periodic statistics of fsi::postprocess (periodic_statistics.hpp, which has the rules):
 //
-//  1. The midline m = (max + min)/2 of the last third of the period signal (the lift) is crossed
-//     upwards once per period; a crossing counts only after the signal went below m - 5 % of its
-//     range since the previous one (noise near m cannot split a period). Crossing times are
-//     interpolated linearly between samples.
+//  1. The period signal (the lift) is crossed upwards at its midline once per period; a crossing
+//     counts only after the signal went 5 % of its range below the midline since the previous one.
 //  2. The flow has settled when the last K periods agree: (max T - min T) / mean T <= tol and the
 //     half ranges A_k = (max_k - min_k)/2 of the period signal in each period agree likewise.
 //  3. Every signal's min, max, mean = (max + min)/2 and amplitude = (max - min)/2 (the Turek–Hron

@@ -59,10 +59,23 @@ struct PeriodicSignalStatistics {
 };
 
 /// @brief Statistics of y(t) (t strictly increasing, same size as y) over its detected periodic
-/// window; see the file comment.
+/// window; see the file comment. Used by the coupled run's tip displacement (hysteresis 0.05), the
+/// standalone fluid's shedding analysis (fluid_quantities.hpp, 0.05) and the standalone solid's
+/// tip statistics (solid_run.hpp, 0.125: its ripples near the midline are steeper).
 PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> y,
                                                     const PeriodicSettings& settings = {});
+
+/// @brief Smallest and largest value of a signal over a window, each refined by the parabola
+/// through the three samples around it (step 4).
+struct SignalRange {
+  double min = 0.0, max = 0.0;
+};
+
+/// @brief The refined range of y over the samples with t in [t_begin, t_end] (at least one): the
+/// other signals' statistics over the window a period signal set.
+SignalRange window_range(std::span<const double> t, std::span<const double> y, double t_begin,
+                         double t_end);
 
 struct HarmonicSettings {
   int harmonics = 10;       ///< K: harmonics of the base frequency kept

@@ -1,19 +1,18 @@
 #pragma once
 // Statistics of a periodic signal over its detected periods, as Turek & Hron define them
-// (shared/reference/turek_hron.yaml):
+// (Turek & Hron 2006; docs/validation.md):
 //   mean = (max + min) / 2,  amplitude = (max - min) / 2  over the last full period(s),
 //   frequency = 1 / period.
-// Periods are detected, never hand-picked: the midline m = (max + min) / 2 of the signal's second
-// half is crossed upwards once per period (times found by linear interpolation between samples);
-// the last `periods` intervals between such crossings are the "last full periods"; the extrema in
-// that window are refined by a parabola through the three samples around each.
+// Periods are detected, never hand-picked, by the periodic statistics of fsi::postprocess
+// (periodic_statistics.hpp: upward midline crossings with hysteresis, extrema refined by a
+// parabola); this is the solid's view of them.
 #include <span>
 #include <string>
 
 namespace fsi::solid {
 
 /// @brief Result of periodic_statistics; `valid` is false (and `reason` says why) when fewer than
-/// periods + 1 upward crossings were found.
+/// periods + 1 upward crossings were found, or the signal is constant or not finite.
 struct PeriodicStatistics {
   bool valid = false;
   double mean = 0.0;
