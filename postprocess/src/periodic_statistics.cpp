@@ -48,6 +48,20 @@ Range range_between(std::span<const double> t, std::span<const double> y, double
   return {refined_extremum(t, y, i_min, false), refined_extremum(t, y, i_max, true)};
 }
 
+/// The samples' own extrema with t in [t_begin, t_end]: the midline is a level to cross, which
+/// the parabola's refinement would only move by a fraction (w dt)^2 / 8 of the amplitude.
+Range raw_range(std::span<const double> t, std::span<const double> y, double t_begin,
+                double t_end) {
+  Range r{HUGE_VAL, -HUGE_VAL};
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (t[i] < t_begin || t[i] > t_end)
+      continue;
+    r.min = std::min(r.min, y[i]);
+    r.max = std::max(r.max, y[i]);
+  }
+  return r;
+}
+
 /// Upward crossings of `midline`, armed only once the signal has been below midline - gap.
 std::vector<double> upward_crossings(std::span<const double> t, std::span<const double> y,
                                      double midline, double gap) {
@@ -180,17 +194,19 @@ PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
                                                     const PeriodicSettings& settings) {
   FSI_ASSERT(t.size() == y.size(), "t has " << t.size() << " samples, y " << y.size());
   FSI_ASSERT(settings.window_periods >= 1, "window_periods " << settings.window_periods);
+  FSI_ASSERT(settings.midline_fraction > 0.0 && settings.midline_fraction <= 1.0,
+             "midline_fraction " << settings.midline_fraction);
   PeriodicSignalStatistics out;
   out.reason = unusable_signal(t, y);
   if (!out.reason.empty())
     return out;
 
-  // Step 1: the midline of the last third of the signal, and its upward crossings.
-  const double t_last_third = t.back() - (t.back() - t.front()) / 3.0;
-  const Range tail = range_between(t, y, t_last_third, t.back());
+  // Step 1: the midline of the signal's tail (its last third by default), and its upward crossings.
+  const double t_tail = t.back() - settings.midline_fraction * (t.back() - t.front());
+  const Range tail = raw_range(t, y, t_tail, t.back());
   const double spread = tail.max - tail.min;
   if (!(spread > 1e-14 * std::max(std::abs(tail.max), std::abs(tail.min)))) {
-    out.reason = "the signal is constant over its last third";
+    out.reason = "the signal is constant over the part of it its midline is taken from";
     return out;
   }
   const double midline = 0.5 * (tail.max + tail.min);

@@ -12,9 +12,11 @@ PeriodicStatistics periodic_statistics(std::span<const double> t, std::span<cons
   FSI_ASSERT(t.size() == y.size(), "sizes " << t.size() << ", " << y.size());
   FSI_ASSERT(periods >= 1, "periods " << periods);
   // A crossing must clear 12.5 % of the range below the midline: ripples of a dynamic solid's tip
-  // near the midline can be steeper than the oscillation itself.
+  // near the midline can be steeper than the oscillation itself. The midline comes from the
+  // record's second half: a solid started from rest takes few periods to settle, and the stored
+  // regression runs (tests/solid/data/regression.yaml) are short records taken so.
   const postprocess::PeriodicSignalStatistics s = postprocess::periodic_signal_statistics(
-      t, y, {.window_periods = periods, .hysteresis = 0.125});
+      t, y, {.window_periods = periods, .hysteresis = 0.125, .midline_fraction = 0.5});
   PeriodicStatistics out;
   out.valid = s.valid;
   out.reason = s.reason;

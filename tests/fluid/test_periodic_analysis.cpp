@@ -27,21 +27,18 @@ TEST(FluidPeriodicAnalysis, SheddingSignalGivesTheFiguresOfTheEarlierImplementat
   ASSERT_TRUE(a.valid) << a.reason;
   EXPECT_TRUE(a.settled) << a.reason;
   EXPECT_EQ(a.periods_found, 17);
-  // The extrema and what follows from them: the same samples and the same parabola, to round-off.
+  // The same crossings, windows and parabolas: the same figures, to round-off (4 ulp).
+  EXPECT_DOUBLE_EQ(a.frequency, 3.0299952936493182);
+  EXPECT_DOUBLE_EQ(a.window_start, 4.9483864316839714);
+  EXPECT_DOUBLE_EQ(a.window_end, 5.9384869794596771);
+  EXPECT_DOUBLE_EQ(a.period_spread, 1.2348397499395019e-06);
+  EXPECT_DOUBLE_EQ(a.amplitude_spread, 0.00094424572217766979);
   EXPECT_DOUBLE_EQ(a.signals[1].min, -1.0233961946733712);
   EXPECT_DOUBLE_EQ(a.signals[1].max, 0.99801744871027243);
+  EXPECT_DOUBLE_EQ(a.signals[1].mean, -0.012689372981549374);
   EXPECT_DOUBLE_EQ(a.signals[1].amplitude, 1.0107068216918218);
   EXPECT_DOUBLE_EQ(a.signals[2].mean, 3.199999295495644);
   EXPECT_DOUBLE_EQ(a.signals[2].amplitude, 0.01998628525504631);
-  EXPECT_DOUBLE_EQ(a.amplitude_spread, 0.00094424572217766979);
-  // The midline now comes from the refined extrema of the last third of the record in time (the
-  // earlier one: raw samples, last third by count). It moves by at most the parabola's correction,
-  // (w dt)^2 / 8 of the amplitude ~ 2e-4, so the crossings move by at most that over the slope
-  // (2 pi f ~ 19 per s): 1e-5 s. Both ends of the window move alike, the frequency by far less.
-  EXPECT_NEAR(a.window_start, 4.9483864316839714, 1e-5);
-  EXPECT_NEAR(a.window_end, 5.9384869794596771, 1e-5);
-  EXPECT_NEAR(a.frequency, 3.0299952936493182, 1e-8 * f);
-  EXPECT_NEAR(a.period_spread, 1.2348397499395019e-06, 1e-8);
 }
 
 }  // namespace

@@ -25,17 +25,12 @@ TEST(SolidPeriodicStatistics, TipSignalGivesTheFiguresOfTheEarlierImplementation
   const PeriodicStatistics st = periodic_statistics(t, tip, 2);
   ASSERT_TRUE(st.valid) << st.reason;
   EXPECT_EQ(st.periods_found, 10);
-  // The extrema: the same samples and the same parabola, to round-off.
+  // The same crossings, window and parabolas: the same figures, to round-off (4 ulp).
+  EXPECT_DOUBLE_EQ(st.frequency, 1.099499742794896);
+  EXPECT_DOUBLE_EQ(st.window_start, 7.9975211808953528);
+  EXPECT_DOUBLE_EQ(st.window_end, 9.8165302467056446);
   EXPECT_DOUBLE_EQ(st.mean, -0.052405345624373184);
   EXPECT_DOUBLE_EQ(st.amplitude, 0.071145619802903182);
-  // The midline now comes from the refined extrema of the record's last third in time (the
-  // earlier one: raw samples of its second half, where the transient is below 1e-7). It moves by
-  // at most the parabola's correction, (w dt)^2 / 8 ~ 1.5e-4 of the amplitude (0.07), the crossings
-  // by that over the slope (w times the amplitude, 0.5 per s): 2e-5 s. Both ends of the window
-  // move alike, the frequency by far less.
-  EXPECT_NEAR(st.window_start, 7.9975211808953528, 2e-5);
-  EXPECT_NEAR(st.window_end, 9.8165302467056446, 2e-5);
-  EXPECT_NEAR(st.frequency, 1.099499742794896, 1e-8 * f);
 }
 
 }  // namespace

@@ -4,10 +4,10 @@
 //   mean = (max + min) / 2,  amplitude = (max - min) / 2,  frequency = 1 / period.
 //
 // The window is detected, never hand-picked:
-//  1. the midline m = (max + min) / 2 of the last third of the signal is crossed upwards once per
-//     period (crossing times by linear interpolation between samples); a crossing counts only
-//     after the signal has gone below m - hysteresis * (max - min) since the previous one, so noise
-//     near the midline cannot split a period;
+//  1. the midline m = (max + min) / 2 of the samples in the signal's tail (its last third by
+//     default, in time) is crossed upwards once per period (crossing times by linear interpolation
+//     between samples); a crossing counts only after the signal has gone below m - hysteresis *
+//     (max - min) since the previous one, so noise near the midline cannot split a period;
 //  2. each period k between two crossings has an amplitude A_k = (max_k - min_k) / 2;
 //  3. the state is periodic when the last two periods' amplitudes agree with the two before within
 //     `tolerance` (relative): |A_n - A_{n-2}| <= tol A_n and |A_{n-1} - A_{n-3}| <= tol A_{n-1};
@@ -37,6 +37,8 @@ struct PeriodicSettings {
   double tolerance = 0.02;   ///< relative agreement of period amplitudes (step 3)
   int window_periods = 2;    ///< periods the statistics are taken over (step 4)
   double hysteresis = 0.05;  ///< fraction of the range a crossing must clear (step 1)
+  /// The tail of the record (a fraction of its duration) whose range gives the midline (step 1).
+  double midline_fraction = 1.0 / 3.0;
 };
 
 struct PeriodicSignalStatistics {
@@ -59,9 +61,10 @@ struct PeriodicSignalStatistics {
 };
 
 /// @brief Statistics of y(t) (t strictly increasing, same size as y) over its detected periodic
-/// window; see the file comment. Used by the coupled run's tip displacement (hysteresis 0.05), the
-/// standalone fluid's shedding analysis (fluid_quantities.hpp, 0.05) and the standalone solid's
-/// tip statistics (solid_run.hpp, 0.125: its ripples near the midline are steeper).
+/// window; see the file comment. Used by the coupled run's tip displacement and the standalone
+/// fluid's shedding analysis (periodic_analysis.hpp) as set by default, and by the standalone
+/// solid's tip statistics (solid/periodic_statistics.hpp) with hysteresis 0.125 and the midline of
+/// the record's second half.
 PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> y,
                                                     const PeriodicSettings& settings = {});
