@@ -1,15 +1,11 @@
-# Coupler tools: a structured box mesher (tests, benchmark), the fake programs used by the
-# program-level coupling tests, a solid without MPI that speaks the TCP protocol from
+# Coupler tools: the fake programs used by the program-level coupling tests (their fluid meshes:
+# common's box_mesh.hpp), a solid without MPI that speaks the TCP protocol from
 # docs/coupling-protocol.md alone, the coupling benchmark and a mesh mirror.
-add_library(fsi_coupler_tools STATIC box_mesh.cpp)
-target_include_directories(fsi_coupler_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fsi_coupler_tools PUBLIC fsi_common_mesh)
-
 foreach(program fakefluid fakesolid solid-prescribed coupling-bench)
   string(REPLACE "-" "_" source ${program})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source}.cpp)
     add_executable(${program} ${source}.cpp program_support.cpp)
-    target_link_libraries(${program} PRIVATE fsi::coupler fsi_coupler_tools)
+    target_link_libraries(${program} PRIVATE fsi::coupler)
   endif()
 endforeach()
 

@@ -16,8 +16,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "box_mesh.hpp"
 #include "fake_solid_nodes.hpp"
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/distributed_mesh.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
 
     if (side == fc::Side::fluid) {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto global = fc::tools::box_mesh(dim, {n, n, n}, {0, 0, 0}, {1, 1, 1});
+      const auto global = fsi::common::box_mesh({.dim = dim, .cells = {n, n, n}});
       const auto mesh = fsi::common::distribute(global, comm);
       fc::FluidCoupling coupling(*participant, mesh, fc::FluidCouplingSettings{});
       const double setup =

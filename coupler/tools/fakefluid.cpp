@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "box_mesh.hpp"
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/distributed_mesh.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     const MPI_Comm comm = participant->comm();
     int rank = 0;
     MPI_Comm_rank(comm, &rank);
-    const auto global = fc::tools::box_mesh(dim, {cells, cells, cells}, {0, 0, 0}, {1, 1, 1});
+    const auto global = fsi::common::box_mesh({.dim = dim, .cells = {cells, cells, cells}});
     const auto mesh = fsi::common::distribute(global, comm);
 
     fc::FluidCouplingSettings settings;

@@ -17,12 +17,12 @@ fsi_add_gtest(NAME coupler_unit
 target_include_directories(coupler_unit PRIVATE ${_coupler_private})
 
 fsi_add_mpi_gtest(NAME coupler_locator SOURCES locator_test.cpp
-  LIBS fsi::coupler fsi_coupler_tools RANKS 1 2 3 4 LABELS mpi coupling)
+  LIBS fsi::coupler RANKS 1 2 3 4 LABELS mpi coupling)
 target_include_directories(coupler_locator PRIVATE ${_coupler_private})
 
 add_executable(coupler_split coupling_split_test.cpp coupling_consistency_test.cpp
                coupling_harness.cpp)
-target_link_libraries(coupler_split PRIVATE fsi::coupler fsi_coupler_tools fsi_gtest_mpi_main)
+target_link_libraries(coupler_split PRIVATE fsi::coupler fsi_gtest_mpi_main)
 target_include_directories(coupler_split PRIVATE ${_coupler_private})
 set_target_properties(coupler_split PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 # (fluid ranks, solid ranks): 1-4 fluid, 1-2 solid. Each job runs one group of tests (a few

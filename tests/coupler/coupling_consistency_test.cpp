@@ -10,8 +10,8 @@
 #include <fstream>
 #include <limits>
 
-#include "box_mesh.hpp"
 #include "coupling_harness.hpp"
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/error.hpp"
 #include "point_locator.hpp"
 
@@ -114,7 +114,7 @@ TEST(CouplingConsistency, ResultsDoNotDependOnTheNumberOfFluidRanks) {
   }
   const RunOptions o = moving_ring();
   const RunResult r = run_coupling(transport_settings(TransportKind::split), o, x);
-  const common::Mesh mesh = tools::box_mesh(2, {o.cells, o.cells, 1}, {0, 0, 0}, {1, 1, 1});
+  const common::Mesh mesh = fsi::common::box_mesh({.dim = 2, .cells = {o.cells, o.cells, 1}});
   for (int step = 0; step < o.steps; ++step) {
     const Reference ref = reference_transfer(mesh, r.positions[step], step, o);
     EXPECT_EQ(r.interpolated[step], ref.interpolated) << "step " << step << ": not bitwise";

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "box_mesh.hpp"
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/distributed_mesh.hpp"
 #include "fsi/common/error.hpp"
 
@@ -50,7 +50,7 @@ void allreduce_sum(std::vector<double>& v) {
 void run_fluid(Participant& me, const RunOptions& o, RunResult& r) {
   const int dim = o.dim;
   const common::Mesh global =
-      tools::box_mesh(dim, {o.cells, o.cells, o.cells}, {0, 0, 0}, {1, 1, 1});
+      fsi::common::box_mesh({.dim = dim, .cells = {o.cells, o.cells, o.cells}});
   const common::DistributedMesh mesh = common::distribute(global, me.comm());
   FluidCoupling coupling(me, mesh, o.fluid);
   const std::size_t n_local = static_cast<std::size_t>(mesh.num_local_nodes());

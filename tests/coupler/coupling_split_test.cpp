@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "box_mesh.hpp"
 #include "coupling_harness.hpp"
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/distributed_mesh.hpp"
 #include "fsi/common/error.hpp"
 
@@ -276,7 +276,7 @@ TEST_P(Coupling, HandshakeMismatchesAreReportedOnBothSides) {
     const auto me = connect(transport());
     const std::string error = error_text([&] {
       if (world().side == Side::fluid) {
-        const auto global = tools::box_mesh(2, {4, 4, 1}, {0, 0, 0}, {1, 1, 1});
+        const auto global = fsi::common::box_mesh({.dim = 2, .cells = {4, 4, 1}});
         const auto mesh = common::distribute(global, me->comm());
         FluidCoupling coupling(*me, mesh, FluidCouplingSettings{});
       } else {
@@ -291,7 +291,7 @@ TEST_P(Coupling, PartnerAbortStopsTheOtherSideWithItsReason) {
   const auto me = connect(transport());
   const std::string error = error_text([&] {
     if (world().side == Side::fluid) {
-      const auto global = tools::box_mesh(2, {4, 4, 1}, {0, 0, 0}, {1, 1, 1});
+      const auto global = fsi::common::box_mesh({.dim = 2, .cells = {4, 4, 1}});
       const auto mesh = common::distribute(global, me->comm());
       FluidCoupling coupling(*me, mesh, FluidCouplingSettings{});
       coupling.receive();  // the solid aborts instead of sending step 0
@@ -308,7 +308,7 @@ TEST_P(Coupling, PartnerAbortStopsTheOtherSideWithItsReason) {
 }
 
 TEST_P(Coupling, SilentPartnerIsATimeoutNotAHang) {
-  const auto global = tools::box_mesh(2, {4, 4, 1}, {0, 0, 0}, {1, 1, 1});
+  const auto global = fsi::common::box_mesh({.dim = 2, .cells = {4, 4, 1}});
   const std::vector<std::int64_t> ids =
       world().side == Side::solid ? solid_ids(6) : std::vector<std::int64_t>{};
   const std::vector<double> x(ids.size() * 2, 0.5), f(ids.size() * 2, 1.0);

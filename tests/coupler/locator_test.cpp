@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "box_mesh.hpp"
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/distributed_mesh.hpp"
 #include "ghost_cells.hpp"
 #include "point_locator.hpp"
@@ -42,7 +42,7 @@ struct Located {
 
 Located locate_everywhere(int dim, int n, const std::vector<double>& x, int passes = 1,
                           double shift = 0.0) {
-  const common::Mesh global = fsi::coupler::tools::box_mesh(dim, {n, n, n}, {0, 0, 0}, {1, 1, 1});
+  const common::Mesh global = fsi::common::box_mesh({.dim = dim, .cells = {n, n, n}});
   const common::DistributedMesh mesh = common::distribute(global, MPI_COMM_WORLD);
   const GhostCells ghosts = exchange_ghost_cells(mesh, MPI_COMM_WORLD);
   const std::size_t count = x.size() / dim;
@@ -108,7 +108,7 @@ TEST(Locator, SmallMovesAreFoundByWalkingFromTheCachedCell) {
 }
 
 TEST(Locator, NearestCellOfAPointJustOutside) {
-  const common::Mesh global = fsi::coupler::tools::box_mesh(2, {4, 4, 1}, {0, 0, 0}, {1, 1, 1});
+  const common::Mesh global = fsi::common::box_mesh({.dim = 2, .cells = {4, 4, 1}});
   const common::DistributedMesh mesh = common::distribute(global, MPI_COMM_WORLD);
   const GhostCells ghosts = exchange_ghost_cells(mesh, MPI_COMM_WORLD);
   PointLocator locator(mesh, ghosts, LocationSettings{}, /*num_points=*/0);

@@ -1,11 +1,11 @@
 #pragma once
-// Structured simplex meshes for the fluid tests, built in memory (no Gmsh): fast and exactly known.
+// Structured simplex meshes for the fluid tests, built in memory by common's box mesher
+// (fsi/common/box_mesh.hpp, which has the node and cell order): fast and exactly known.
 //
 // rectangle_mesh: [0, lx] x [0, ly], nx x ny squares each cut into two triangles along alternating
-// diagonals (a "criss-cross-free" union-jack-like pattern that avoids a preferred direction),
-// boundary tags left (x = 0), right, bottom (y = 0), top.
+// diagonals (no preferred direction), boundary tags left (x = 0), right, bottom (y = 0), top.
 // box_mesh: [0, lx] x [0, ly] x [0, lz], each cube cut into six tetrahedra (Kuhn), tags left,
-// right, bottom, top, front (z = 0), back.
+// right, bottom, top, back (z = 0), front.
 #include <cstdint>
 #include <string>
 

@@ -1,5 +1,7 @@
 #pragma once
-// Small structured meshes built in code for the parallel and I/O tests (no Gmsh needed).
+// Small structured meshes built in code for the parallel and I/O tests (no Gmsh needed), by
+// common's box mesher (fsi/common/box_mesh.hpp, which has the node and cell order), with the tags
+// these tests need.
 //
 //   unit_square_tri3(n)   n x n squares of [0,1]^2, each split into 2 triangles; (n+1)^2 nodes
 //   unit_cube_tet4(n)     n^3 cubes of [0,1]^3, each split into 6 tetrahedra around its main
@@ -18,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "fsi/common/box_mesh.hpp"
 #include "fsi/common/mesh.hpp"
 
 namespace fsi::test {
@@ -26,32 +29,6 @@ using common::CellType;
 using common::Mesh;
 
 namespace detail {
-
-inline double signed_volume(const Mesh& mesh, const std::vector<std::int32_t>& v) {
-  const double* a = mesh.node(v[0]);
-  if (v.size() == 3) {
-    const double* b = mesh.node(v[1]);
-    const double* c = mesh.node(v[2]);
-    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-  }
-  double e[3][3];
-  for (int k = 0; k < 3; ++k) {
-    for (int d = 0; d < 3; ++d) {
-      e[k][d] = mesh.node(v[k + 1])[d] - a[d];
-    }
-  }
-  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-         e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-}
-
-/// Add a cell, swapping two vertices when needed so that it is positively oriented.
-inline void add_cell(Mesh& mesh, std::vector<std::int32_t> v) {
-  if (signed_volume(mesh, v) < 0) {
-    std::swap(v[1], v[2]);
-  }
-  mesh.cells.insert(mesh.cells.end(), v.begin(), v.end());
-}
 
 /// Regions from centroids, tagged boundary facets on x = 0 and x = 1, named points.
 inline void add_tags(Mesh& mesh) {
@@ -88,65 +65,17 @@ inline void add_tags(Mesh& mesh) {
 }  // namespace detail
 
 inline Mesh unit_square_tri3(int n) {
-  Mesh mesh;
-  mesh.dim = 2;
-  mesh.cell_type = CellType::tri3;
+  Mesh mesh = common::box_mesh({.dim = 2, .cells = {n, n, 1}});
   mesh.source = "unit_square_tri3";
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) {
-      mesh.x.push_back(static_cast<double>(i) / n);
-      mesh.x.push_back(static_cast<double>(j) / n);
-    }
-  }
-  const auto id = [n](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      detail::add_cell(mesh, {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      detail::add_cell(mesh, {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  }
+  mesh.cell_region.clear();  // add_tags sets the regions
   detail::add_tags(mesh);
   return mesh;
 }
 
 inline Mesh unit_cube_tet4(int n) {
-  Mesh mesh;
-  mesh.dim = 3;
-  mesh.cell_type = CellType::tet4;
+  Mesh mesh = common::box_mesh({.dim = 3, .cells = {n, n, n}});
   mesh.source = "unit_cube_tet4";
-  for (int k = 0; k <= n; ++k) {
-    for (int j = 0; j <= n; ++j) {
-      for (int i = 0; i <= n; ++i) {
-        mesh.x.insert(mesh.x.end(), {static_cast<double>(i) / n, static_cast<double>(j) / n,
-                                     static_cast<double>(k) / n});
-      }
-    }
-  }
-  const auto id = [n](std::array<int, 3> p) {
-    return static_cast<std::int32_t>((p[2] * (n + 1) + p[1]) * (n + 1) + p[0]);
-  };
-  // Kuhn: one tetrahedron per ordering of the axes, walking from the cube's corner (0,0,0) to
-  // (1,1,1) one axis at a time.
-  std::array<int, 3> axes{0, 1, 2};
-  std::vector<std::array<int, 3>> orderings;
-  do {
-    orderings.push_back(axes);
-  } while (std::next_permutation(axes.begin(), axes.end()));
-  for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        for (const auto& order : orderings) {
-          std::array<int, 3> p{i, j, k};
-          std::vector<std::int32_t> tet{id(p)};
-          for (const int axis : order) {
-            ++p[axis];
-            tet.push_back(id(p));
-          }
-          detail::add_cell(mesh, tet);
-        }
-      }
-    }
-  }
+  mesh.cell_region.clear();  // add_tags sets the regions
   detail::add_tags(mesh);
   return mesh;
 }

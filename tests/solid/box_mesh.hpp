@@ -1,6 +1,7 @@
 #pragma once
 // Structured quadratic meshes of boxes for the solid tests (no Gmsh, so the tests are fast and
-// exactly reproducible): [0,Lx]x[0,Ly] in tri6 (each grid square cut along its diagonal), and
+// exactly reproducible), by common's box mesher (fsi/common/box_mesh.hpp, which has the node and
+// cell order): [0,Lx]x[0,Ly] in tri6 (each grid square cut along its diagonal), and
 // [0,Lx]x[0,Ly]x[0,Lz] in tet10 (each grid cube cut into the 6 Kuhn tetrahedra, which conform
 // across cubes). Boundary tags: left (x=0), right (x=Lx), bottom (y=0), top (y=Ly) and, in 3D,
 // back (z=0), front (z=Lz). Named points: "origin" and every corner as "corner_<i><j>[<k>]" with
