@@ -1,4 +1,5 @@
-// Reading qoi.csv files back and resampling (postprocess/qoi_table.hpp).
+// Reading qoi.csv files back and resampling (postprocess/qoi_table.hpp), and the one reader of
+// solid-qoi.csv (postprocess/solid_series.hpp): the columns it needs, named in its errors.
 #include "fsi/postprocess/qoi_table.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <fstream>
 
 #include "fsi/common/error.hpp"
+#include "fsi/postprocess/solid_series.hpp"
 
 namespace {
 
@@ -19,9 +21,11 @@ std::filesystem::path write(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string error_of(const std::filesystem::path& file) {
+std::string error_of(const std::filesystem::path& file,
+                     fsi::postprocess::QoiTable (*reader)(const std::filesystem::path&) =
+                         fsi::postprocess::read_qoi_table) {
   try {
-    fsi::postprocess::read_qoi_table(file);
+    reader(file);
   } catch (const fsi::common::Error& e) {
     return e.what();
   }
@@ -64,6 +68,36 @@ TEST(QoiTable, ResampleIsExactForLinearDataAndHoldsTheEnds) {
   ASSERT_EQ(out.size(), expected.size());
   // Linear interpolation of linear data: exact up to the rounding of s = (a - t_k) / (t_k+1 - t_k).
   for (std::size_t i = 0; i < out.size(); ++i) EXPECT_NEAR(out[i], expected[i], 1e-14) << i;
+}
+
+TEST(SolidSeries, ReadsTheSolidsColumns) {
+  const auto file = write("solid-qoi.csv",
+                          "time,tip_x,tip_y,flag_drag,flag_lift,elastic_energy,volume_ratio,j_min,"
+                          "j_max\n0,0,0,0,0,0,1,1,1\n0.01,1e-5,-2e-5,3.5,-0.25,1e-7,1,0.99,1.01\n");
+  const auto table = fsi::postprocess::read_solid_series(file);
+  ASSERT_EQ(table.rows(), 2u);
+  EXPECT_TRUE(fsi::postprocess::has_tip(table));
+  EXPECT_EQ(table.column("flag_drag")[1], 3.5);
+  EXPECT_EQ(table.column("tip_y")[1], -2e-5);
+}
+
+TEST(SolidSeries, ASceneWithoutRecordedPointsHasNoTip) {
+  const auto file = write("no_tip.csv", "time,flag_drag,flag_lift\n0,1,2\n");
+  EXPECT_FALSE(fsi::postprocess::has_tip(fsi::postprocess::read_solid_series(file)));
+}
+
+TEST(SolidSeries, ErrorsNameTheFileAndTheMissingColumn) {
+  EXPECT_NE(error_of(write("no_force.csv", "time,tip_x,tip_y\n0,0,0\n"),
+                     fsi::postprocess::read_solid_series)
+                .find("no_force.csv: no column 'flag_drag'"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("no_rows.csv", "time,flag_drag,flag_lift\n"),
+                     fsi::postprocess::read_solid_series)
+                .find("no_rows.csv: no rows (expected the solid's series)"),
+            std::string::npos);
+  EXPECT_NE(error_of("/nonexistent/solid-qoi.csv", fsi::postprocess::read_solid_series)
+                .find("cannot open"),
+            std::string::npos);
 }
 
 }  // namespace
