@@ -19,6 +19,7 @@
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/run_guard.hpp"
 #include "fsi/common/summary_writer.hpp"
+#include "fsi/coupler/coupled_run.hpp"
 #include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
@@ -32,26 +33,16 @@
 namespace fsi::solid {
 namespace {
 
-struct Configs {
-  common::config::Document doc;
-  SolidConfig solid;
-  CoupledSolidSettings coupled;
-};
+using Configs = coupler::CoupledConfigs<SolidConfig, CoupledSolidSettings>;
 
 Configs read_configs(const common::cli::Options& cli) {
-  auto doc = common::config::Document::from_file(cli.config_file, cli.overrides);
-  common::config::Block root = doc.root("solid");
-  SolidConfig solid = read_solid_config(root, cli.config_file);
-  std::optional<CoupledSolidSettings> coupled = read_coupled_solid_settings(root);
-  root.finish();
-  FSI_CHECK(coupled.has_value(), cli.config_file.string()
-                                     << ": no top-level 'coupling' block, so this is not a "
-                                        "coupled scene (run the solid alone instead)");
-  FSI_CHECK(solid.time.end_time > 0.0, cli.config_file.string()
+  Configs c =
+      coupler::read_coupled_configs(cli, "solid", read_solid_config, read_coupled_solid_settings);
+  FSI_CHECK(c.own.time.end_time > 0.0, cli.config_file.string()
                                            << ": time.end_time must be > 0 in a coupled scene (got "
-                                           << solid.time.end_time
+                                           << c.own.time.end_time
                                            << "): the solid program decides when the run ends");
-  return {std::move(doc), std::move(solid), std::move(*coupled)};
+  return c;
 }
 
 common::Mesh load_solid_mesh(const SolidConfig& config, const common::RunDirectory& run,
@@ -114,27 +105,18 @@ void write_solid_summary(MPI_Comm comm, const common::RunDirectory& run, const S
 int run_connected(coupler::Participant& me, const Configs& c, const common::cli::Options& cli,
                   const std::vector<std::string>& command_line, coupler::CouplingStage& stage) {
   const MPI_Comm comm = me.comm();
-  common::log::configure("solid", comm, cli.log_level);
-  common::log::set_all_ranks(cli.log_all_ranks);
   common::Timers timers;
-  const auto dir = cli.output_dir.value_or(common::default_output_directory(cli.config_file));
-  const auto run = common::RunDirectory::create(comm, dir,
-                                                {.program = "solid",
-                                                 .force = cli.force,
-                                                 .config_file = cli.config_file,
-                                                 .command_line = command_line});
-  if (common::comm_rank(comm) == 0) {
-    run.write_file("solid.config.resolved.yaml", c.doc.resolved_yaml());
-  }
+  const auto run =
+      coupler::open_coupled_run(comm, "solid", cli, command_line, c.doc.resolved_yaml());
   if (common::comm_size(comm) > 1) {
     common::log::warning("the coupled solid runs on its rank 0; the other ",
                          common::comm_size(comm) - 1, " solid rank(s) only take part in checks");
   }
 
-  const common::Mesh mesh = load_solid_mesh(c.solid, run, comm);
-  const SolidModel model(mesh, Material(c.solid.law, c.solid.lame), c.solid.density,
-                         c.solid.conditions, /*allow_floating=*/true);
-  const double rho_eff = std::min(c.solid.density, c.coupled.fluid_density);
+  const common::Mesh mesh = load_solid_mesh(c.own, run, comm);
+  const SolidModel model(mesh, Material(c.own.law, c.own.lame), c.own.density, c.own.conditions,
+                         /*allow_floating=*/true);
+  const double rho_eff = std::min(c.own.density, c.coupled.fluid_density);
   const CriticalStep critical = critical_step(model, rho_eff);
   std::ostringstream reason;
   reason << "critical step h_min / c = " << critical.min_size << " m / " << critical.wave_speed
@@ -154,7 +136,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
                       "): velocity L2-projected onto the nodes, forces spread by the transpose");
   }
 
-  TimeStepProposal proposal{critical.dt, c.coupled.safety, c.solid.time.dt, reason.str()};
+  TimeStepProposal proposal{critical.dt, c.coupled.safety, c.own.time.dt, reason.str()};
   // Coupled at quadrature points, the solid's pushes act on the fluid's nodal masses: the step is
   // also bound by the fluid's cells (time_step_agreement.hpp).
   if (points.kind() == CouplingPointKind::quadrature)
@@ -167,7 +149,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
 
   // Checkpoints and stops (agreed with the fluid each step), and the state a restart resumes.
   const std::string config_hash = common::config_fingerprint(c.doc.resolved_yaml());
-  common::RunGuard guard(comm, c.solid.checkpoint, run.path(),
+  common::RunGuard guard(comm, c.own.checkpoint, run.path(),
                          {.program = "solid", .config_hash = config_hash});
   std::optional<CoupledSolidRestart> restart;
   if (cli.restart_dir)
@@ -182,7 +164,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
   // What both programs must agree on, compared in the handshake. Both must resume from the same
   // step: a mismatch fails the handshake on both sides, naming both steps.
   cs.shared = coupler::shared_settings({.dt = agreed.dt,
-                                        .end_time = c.solid.time.end_time,
+                                        .end_time = c.own.time.end_time,
                                         .fluid_density = c.coupled.fluid_density,
                                         .transport = c.coupled.transport.kind,
                                         .restart_step = restart ? restart->step : 0});
@@ -190,16 +172,16 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
 
   CoupledSolidRunSettings rs;
   rs.dt = agreed.dt;
-  rs.steps = number_of_steps(c.solid.time, agreed.dt);
+  rs.steps = number_of_steps(c.own.time, agreed.dt);
   rs.max_speed =
       c.coupled.max_speed > 0.0 ? c.coupled.max_speed : std::numeric_limits<double>::infinity();
   rs.fluid_density = c.coupled.fluid_density;
   rs.extra_inertia = c.coupled.extra_inertia;
-  rs.output_every = c.solid.output.every;
-  rs.qoi_every = c.solid.output.qoi_every;
-  const double relaxation = std::min(1.0, c.coupled.fluid_density / c.solid.density);
-  if (c.solid.density != c.coupled.fluid_density) {
-    common::log::info("extra inertia (rho_s - rho_f) = ", c.solid.density - c.coupled.fluid_density,
+  rs.output_every = c.own.output.every;
+  rs.qoi_every = c.own.output.qoi_every;
+  const double relaxation = std::min(1.0, c.coupled.fluid_density / c.own.density);
+  if (c.own.density != c.coupled.fluid_density) {
+    common::log::info("extra inertia (rho_s - rho_f) = ", c.own.density - c.coupled.fluid_density,
                       " kg/m^3 on the solid side ",
                       rs.extra_inertia ? "(relaxation " + std::to_string(relaxation) + ")"
                                        : std::string("switched OFF (coupling.extra_inertia)"));
@@ -211,7 +193,7 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
                                                       << restart->step << ", the end of this run ("
                                                       << rs.steps
                                                       << " steps): raise time.end_time to run on");
-  CoupledSolidLoop loop(comm, model, coupling, c.solid.points, rs, run, timers, guard, &points,
+  CoupledSolidLoop loop(comm, model, coupling, c.own.points, rs, run, timers, guard, &points,
                         restart ? &*restart : nullptr);
   loop.run();
   write_solid_summary(comm, run, model, critical, loop, timers, relaxation, points.num_points());
@@ -229,14 +211,11 @@ int run_connected(coupler::Participant& me, const Configs& c, const common::cli:
 
 int run_coupled_solid(const common::cli::Options& cli,
                       const std::vector<std::string>& command_line) {
-  return coupler::run_coupled_program([&](coupler::CouplingStage& stage) {
-    const Configs configs = read_configs(cli);
-    stage.transport = configs.coupled.transport.kind;
-    coupler::Participant me(MPI_COMM_WORLD, coupler::Side::solid, configs.coupled.transport);
-    return coupler::tell_partner_on_error(me, coupler::Teller::every_rank, [&] {
-      return run_connected(me, configs, cli, command_line, stage);
-    });
-  });
+  return coupler::run_participant(
+      coupler::Side::solid, [&] { return read_configs(cli); },
+      [&](coupler::Participant& me, const Configs& configs, coupler::CouplingStage& stage) {
+        return run_connected(me, configs, cli, command_line, stage);
+      });
 }
 
 }  // namespace fsi::solid

@@ -16,6 +16,7 @@
 #include "fsi/common/reductions.hpp"
 #include "fsi/common/run_directory.hpp"
 #include "fsi/common/run_guard.hpp"
+#include "fsi/coupler/coupled_run.hpp"
 #include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
 #include "fsi/coupler/participant.hpp"
@@ -29,22 +30,11 @@
 namespace fsi::fluid {
 namespace {
 
-struct Configs {
-  common::config::Document doc;
-  FluidConfig fluid;
-  CoupledFluidSettings coupled;
-};
+using Configs = coupler::CoupledConfigs<FluidConfig, CoupledFluidSettings>;
 
 Configs read_configs(const common::cli::Options& cli) {
-  auto doc = common::config::Document::from_file(cli.config_file, cli.overrides);
-  common::config::Block root = doc.root("fluid");
-  FluidConfig fluid = read_fluid_config(root, cli.config_file);
-  std::optional<CoupledFluidSettings> coupled = read_coupled_fluid_settings(root);
-  root.finish();
-  FSI_CHECK(coupled.has_value(), cli.config_file.string()
-                                     << ": no top-level 'coupling' block, so this is not a "
-                                        "coupled scene (run the fluid alone instead)");
-  return {std::move(doc), std::move(fluid), std::move(*coupled)};
+  return coupler::read_coupled_configs(cli, "fluid", read_fluid_config,
+                                       read_coupled_fluid_settings);
 }
 
 common::Mesh load_fluid_mesh(const FluidConfig& config, const common::RunDirectory& run,
@@ -122,30 +112,21 @@ std::vector<std::pair<std::string, double>> summary_timings(const common::Timers
 int run_connected(coupler::Participant& me, Configs& configs, const common::cli::Options& cli,
                   const std::vector<std::string>& command_line, coupler::CouplingStage& stage) {
   const MPI_Comm comm = me.comm();
-  common::log::configure("fluid", comm, cli.log_level);
-  common::log::set_all_ranks(cli.log_all_ranks);
   common::Timers timers;
-  const auto dir = cli.output_dir.value_or(common::default_output_directory(cli.config_file));
-  const auto run = common::RunDirectory::create(comm, dir,
-                                                {.program = "fluid",
-                                                 .force = cli.force,
-                                                 .config_file = cli.config_file,
-                                                 .command_line = command_line});
-  if (common::comm_rank(comm) == 0) {
-    run.write_file("fluid.config.resolved.yaml", configs.doc.resolved_yaml());
-  }
+  const auto run =
+      coupler::open_coupled_run(comm, "fluid", cli, command_line, configs.doc.resolved_yaml());
   common::log::info("coupled run of ", cli.config_file.string(), " with the solid (",
                     me.partner_size(), " rank(s), transport ",
                     coupler::transport_kind_name(configs.coupled.transport.kind), "), output ",
                     run.path().string());
 
-  const common::Mesh global = load_fluid_mesh(configs.fluid, run, comm);
+  const common::Mesh global = load_fluid_mesh(configs.own, run, comm);
   // Every rank holds the whole mesh here, so every rank throws the same error (collective).
   common::check_cell_orientation(global);
   const common::DistributedMesh mesh = common::distribute(global, comm);
   common::log::info("fluid mesh: ", mesh.num_global_nodes, " nodes, ", mesh.num_global_cells,
                     " cells on ", common::comm_size(comm), " rank(s)");
-  FluidSolver solver(mesh, configs.fluid, &timers);
+  FluidSolver solver(mesh, configs.own, &timers);
   // The state a restart resumes: before the handshake, which compares the restart steps of both
   // programs.
   const std::string config_hash = common::config_fingerprint(configs.doc.resolved_yaml());
@@ -156,7 +137,7 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
     solver.set_body_force(force);
   }
 
-  const TimeStepProposal proposal = propose_time_step(solver, configs.fluid, configs.coupled);
+  const TimeStepProposal proposal = propose_time_step(solver, configs.own, configs.coupled);
   // The agreement's errors are the same on both sides; after it, the solid hears of ours.
   stage.partner_listens = true;
   const AgreedTimeStep agreed =
@@ -165,25 +146,25 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
   // Checkpoints and stops (agreed with the solid each step). Its SIGTERM handler is installed
   // only now: before the agreement, mpirun's SIGTERM after a solid error must end this program,
   // not wait as a stop request inside the agreement's collective (error_before_coupling.hpp).
-  common::RunGuard guard(comm, configs.fluid.checkpoint, run.path(),
+  common::RunGuard guard(comm, configs.own.checkpoint, run.path(),
                          {.program = "fluid", .config_hash = config_hash});
 
   coupler::FluidCouplingSettings cs;
   // What both programs must agree on, compared in the handshake; the solid's restart step must be
   // this one.
   cs.shared = coupler::shared_settings({.dt = agreed.dt,
-                                        .end_time = configs.fluid.time.end_time,
-                                        .fluid_density = configs.fluid.fluid.density,
+                                        .end_time = configs.own.time.end_time,
+                                        .fluid_density = configs.own.fluid.density,
                                         .transport = configs.coupled.transport.kind,
                                         .restart_step = solver.steps()});
   cs.location = configs.coupled.location;
   coupler::FluidCoupling coupling(me, mesh, cs);
   common::log::info("coupled with ", coupling.num_solid_nodes(),
                     " solid nodes; the solid decides the number of steps (to t = ",
-                    configs.fluid.time.end_time, " s)");
+                    configs.own.time.end_time, " s)");
 
   const bool restarted = cli.restart_dir.has_value();
-  CoupledFluidLoop loop(solver, coupling, configs.coupled, agreed.dt, configs.fluid.time.end_time,
+  CoupledFluidLoop loop(solver, coupling, configs.coupled, agreed.dt, configs.own.time.end_time,
                         run, timers, guard, std::move(force), restarted);
   loop.run();
   common::log::info("timings:\n", timers.table(comm));
@@ -210,14 +191,11 @@ int run_connected(coupler::Participant& me, Configs& configs, const common::cli:
 
 int run_coupled_fluid(const common::cli::Options& cli,
                       const std::vector<std::string>& command_line) {
-  return coupler::run_coupled_program([&](coupler::CouplingStage& stage) {
-    Configs configs = read_configs(cli);
-    stage.transport = configs.coupled.transport.kind;
-    coupler::Participant me(MPI_COMM_WORLD, coupler::Side::fluid, configs.coupled.transport);
-    return coupler::tell_partner_on_error(me, coupler::Teller::every_rank, [&] {
-      return run_connected(me, configs, cli, command_line, stage);
-    });
-  });
+  return coupler::run_participant(
+      coupler::Side::fluid, [&] { return read_configs(cli); },
+      [&](coupler::Participant& me, Configs& configs, coupler::CouplingStage& stage) {
+        return run_connected(me, configs, cli, command_line, stage);
+      });
 }
 
 }  // namespace fsi::fluid
