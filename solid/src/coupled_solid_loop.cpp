@@ -1,4 +1,4 @@
-// The solid side of seed Algorithm 1, step by step (see coupled_solid_loop.hpp).
+// The solid side of Oks et al. 2022, Algorithm 1, step by step (see coupled_solid_loop.hpp).
 #include "coupled_solid_loop.hpp"
 
 #include <algorithm>

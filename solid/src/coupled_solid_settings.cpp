@@ -8,7 +8,8 @@ std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::
   std::optional<common::config::Block> block =
       root.block("coupling")
           .doc(
-              "present: the scene is coupled (seed Algorithm 1) and this program runs in FSI "
+              "present: the scene is coupled (Oks et al. 2022, Algorithm 1) and this program runs "
+              "in FSI "
               "mode with the fluid program (launch both with build/bin/fsirun)")
           .optional();
   if (!block)
@@ -48,7 +49,7 @@ std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::
   const std::string points =
       b.get<std::string>("points")
           .doc(
-              "where the solid meets the fluid: nodes (the seed's eqs. 49-52: velocity "
+              "where the solid meets the fluid: nodes (Oks et al. 2022, eqs. 49-52: velocity "
               "interpolated at the nodes, nodal forces spread from them) or quadrature "
               "(Griffith & Luo's immersed FE coupling: velocity at the cells' quadrature "
               "points, L2-projected onto the nodes; forces spread from the same points by "

@@ -1,4 +1,4 @@
-// The fluid side of seed Algorithm 1, step by step (see coupled_fluid_loop.hpp).
+// The fluid side of Oks et al. 2022, Algorithm 1, step by step (see coupled_fluid_loop.hpp).
 #include "coupled_fluid_loop.hpp"
 
 #include <algorithm>

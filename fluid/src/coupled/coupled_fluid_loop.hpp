@@ -1,6 +1,6 @@
 #pragma once
-// The time loop of the fluid's coupled driver (seed Algorithm 1, fluid side) with its recording
-// and its checks. Private to fluid/src/coupled_*.cpp.
+// The time loop of the fluid's coupled driver (Oks et al. 2022, Algorithm 1, fluid side) with its
+// recording and its checks. Private to fluid/src/coupled_*.cpp.
 #include <cstdint>
 #include <memory>
 #include <optional>

@@ -47,7 +47,8 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
   std::optional<common::config::Block> block =
       root.block("coupling")
           .doc(
-              "present: the scene is coupled (seed Algorithm 1) and this program runs its "
+              "present: the scene is coupled (Oks et al. 2022, Algorithm 1) and this program runs "
+              "its "
               "coupled driver with the solid program (launch both with build/bin/fsirun)")
           .optional();
   if (!block)

@@ -1,5 +1,5 @@
 #pragma once
-// The fluid program of a coupled run: seed Algorithm 1 on the fluid side.
+// The fluid program of a coupled run: Oks et al. 2022, Algorithm 1 on the fluid side.
 //
 //   per step n:  receive x^n, f^n from the solid          (FluidCoupling::receive, line 13 of n-1)
 //                f_f = S f_s, spread to the fluid nodes    (eqs. 51-52)

@@ -1,5 +1,6 @@
 #pragma once
-// The solid program of a coupled run: seed Algorithm 1 on the solid side, in FSI mode (fsi_solid).
+// The solid program of a coupled run: Oks et al. 2022, Algorithm 1 on the solid side, in FSI mode
+// (fsi_solid).
 //
 //   per step n:  send x^n and f^n = f_el(d^n) + g^n          (SolidCoupling::send; line 13)
 //                receive u~^{n+1} at the solid nodes          (line 10)

@@ -1,7 +1,7 @@
 #pragma once
-// The `coupling:` block of a solid.yaml: present means the scene is coupled (seed Algorithm 1) and
-// the solid program runs its coupled driver (coupled_solid_driver.hpp) in FSI mode instead of its
-// own dynamics.
+// The `coupling:` block of a solid.yaml: present means the scene is coupled (Oks et al. 2022,
+// Algorithm 1) and the solid program runs its coupled driver (coupled_solid_driver.hpp) in FSI mode
+// instead of its own dynamics.
 //
 //   coupling:
 //     transport: {kind: mpmd}     # coupler/coupling_config.hpp, the same as the fluid's
