@@ -96,6 +96,11 @@ prescribed)
     "\"$MPIEXEC\" --oversubscribe $server_uri -np 2 \"$bin/solid-prescribed\" port.yaml"
   [ "$fluid_rc" = 0 ] && [ "$solid_rc" = 0 ] || { show fluid.log solid.log; fail "port run"; }
   cmp fluid-mpmd.txt fluid-port.txt || fail "port and mpmd runs differ"
+  # Its scene is read by the config layer: a bad value is named by file:line:column and key path.
+  sed -e "s|@KIND@|mpmd|" -e "s|@ADDRESS@||" -e "s|^  A: .*|  A: [0.5, -1.25, 2.0]|" \
+    "$data/prescribed_rotation.yaml.in" > bad.yaml
+  "$bin/solid-prescribed" bad.yaml > bad.log 2>&1 && { show bad.log; fail "a 3-entry A was accepted"; }
+  expect_in "bad.yaml:13:6: expect_linear_velocity.A must have 4 entries (got 3)" bad.log
   ;;
 killed-mpmd|exits-mpmd)
   how=${case_name%%-*}; how=${how/killed/kill}; how=${how/exits/exit}
