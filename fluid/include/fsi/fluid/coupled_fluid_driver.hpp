@@ -1,5 +1,5 @@
 #pragma once
-// The fluid program of a coupled run: seed Algorithm 1 on the fluid side.
+// The fluid program of a coupled run: Oks et al. 2022, Algorithm 1 on the fluid side.
 //
 //   per step n:  receive x^n, f^n from the solid          (FluidCoupling::receive, line 13 of n-1)
 //                f_f = S f_s, spread to the fluid nodes    (eqs. 51-52)
@@ -8,7 +8,7 @@
 //   until the solid, which owns the end time, finalizes.
 //
 // The hook: fluid/app/main.cpp calls run_coupled_fluid() when the config has a `coupling:` block
-// (config_is_coupled, coupled_fluid_settings.hpp). The launcher is build/bin/fsirun.
+// (coupler::config_is_coupled, coupling_config.hpp). The launcher is build/bin/fsirun.
 //
 // Output (in the run directory shared with the solid program):
 //   fluid.xdmf/.h5      velocity, pressure every output.every steps;
@@ -16,7 +16,8 @@
 //   qoi.csv             at the end: time, tip displacements, total drag and lift on the body
 //                       (rigid part + flag, coupled_body_force.hpp), joined with the solid's
 //                       solid-qoi.csv (the solid writes it completely before it finalizes);
-//   summary.yaml        tip_x_mean ... lift_amplitude (coupled_statistics.hpp), wall_time_s,
+//   summary.yaml        tip_x_mean ... lift_amplitude (postprocess/run_statistics.hpp),
+//   wall_time_s,
 //                       steps, dt, nodes, ranks, timings, and <key>_error against the reference.
 #include <string>
 #include <vector>

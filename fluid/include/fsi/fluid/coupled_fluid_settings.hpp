@@ -1,21 +1,21 @@
 #pragma once
-// The `coupling:` block of a fluid.yaml: present means the scene is coupled (seed Algorithm 1) and
-// the fluid program runs its coupled driver (coupled_fluid_driver.hpp) instead of running alone.
+// The `coupling:` block of a fluid.yaml: present means the scene is coupled (Oks et al. 2022,
+// Algorithm 1) and the fluid program runs its coupled driver (coupled_fluid_driver.hpp) instead of
+// running alone.
 //
 //   coupling:
-//     transport: {kind: mpmd}            # mpmd (default) | split | mpi-port | socket (+ their
-//     keys) location: {outside: error}         # how solid nodes are located in the fluid cells
+//     transport: {kind: mpmd}            # coupler/coupling_config.hpp, the same as the solid's
+//     location: {outside: error}         # how solid nodes are located in the fluid cells
 //     flow_speed: 6.0                    # m/s, the largest speed the flow is expected to reach
 //     check_time_step: true              # refuse a fixed time.dt above a program's stable step
 //     stability_check_every: 100         # steps between checks of the convective limit
 //     forces: {name: body, boundaries: [cylinder]}  # rigid part of the body: drag/lift
 //     reference: {tip_x_mean: -2.69e-3, ...}        # printed beside the results, errors in summary
+//     periodic_tolerance: 0.02, force_harmonics: 10 # the statistics (statistics_settings.hpp)
 //
 // What the two programs must agree on (time step, end time, fluid density, transport) is not read
 // twice: each program puts its value into the handshake's SharedSettings, so a mismatch stops both
 // with a list of the differing keys.
-#include <filesystem>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +23,7 @@
 #include "fsi/common/config_block.hpp"
 #include "fsi/common/config_reference.hpp"
 #include "fsi/coupler/settings.hpp"
+#include "fsi/postprocess/statistics_settings.hpp"
 
 namespace fsi::fluid {
 
@@ -39,21 +40,10 @@ struct CoupledFluidSettings {
   /// Boundary tags of the rigid part of the immersed body (e.g. the cylinder); empty: none.
   /// Its reaction is added to the flag's hydrodynamic force (coupled_body_force.hpp).
   std::vector<std::string> body_boundaries;
-  /// Reference values (summary key -> value) printed beside the results; `<key>_error` in summary.
-  std::map<std::string, double> reference;
-  /// Periodic statistics: relative agreement of the last two periods' amplitudes with the two
-  /// before, for the state to count as periodic (Turek-Hron statistics, coupled_statistics.hpp);
-  /// filtered forces compare their amplitude over the tip's window with the window before.
-  double periodic_tolerance = 0.02;
-  /// Drag and lift statistics from their first N harmonics of the tip's y frequency over the
-  /// tip's periodic window (0: from the raw signal like the displacement; coupled_statistics.hpp).
-  int force_harmonics = 10;
+  /// How the run's periodic statistics are taken: periodic_tolerance, force_harmonics and
+  /// reference (read by postprocess, statistics_settings.hpp).
+  postprocess::StatisticsSettings statistics;
 };
-
-/// @brief True when `config_file` (a YAML mapping) has a top-level `coupling` key: the rule that
-/// selects the coupled driver. Throws fsi::common::Error for an unreadable or malformed file (the
-/// same message the config reader would give).
-bool config_is_coupled(const std::filesystem::path& config_file);
 
 /// @brief Read the `coupling` block of the fluid config's root; std::nullopt when absent.
 /// Every key is documented where it is read (coupled_fluid_settings.cpp); errors name
@@ -64,9 +54,5 @@ std::optional<CoupledFluidSettings> read_coupled_fluid_settings(common::config::
 /// fluid.yaml's keys and the coupled driver's `coupling` block (here, not beside the solver's
 /// reader, since the solver library cannot see the coupled one).
 common::config::Schema coupled_fluid_config_schema();
-
-/// @brief Read a `transport:` block into the coupler's struct (kind, address_file, host, port,
-/// connect_timeout, exchange_timeout). The solid's `coupling.transport` block has the same keys.
-coupler::TransportSettings read_transport_settings(common::config::Block transport);
 
 }  // namespace fsi::fluid

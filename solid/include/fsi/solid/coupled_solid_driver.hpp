@@ -1,5 +1,6 @@
 #pragma once
-// The solid program of a coupled run: seed Algorithm 1 on the solid side, in FSI mode (fsi_solid).
+// The solid program of a coupled run: Oks et al. 2022, Algorithm 1 on the solid side, in FSI mode
+// (fsi_solid).
 //
 //   per step n:  send x^n and f^n = f_el(d^n) + g^n          (SolidCoupling::send; line 13)
 //                receive u~^{n+1} at the solid nodes          (line 10)
@@ -12,7 +13,7 @@
 // the step is kept), a non-finite velocity, a node faster than coupling.max_speed.
 //
 // The hook: solid/app/main.cpp calls run_coupled_solid() when the config has a `coupling:` block
-// (config_is_coupled, coupled_solid_settings.hpp).
+// (coupler::config_is_coupled, coupling_config.hpp).
 //
 // Output (in the run directory shared with the fluid program):
 //   solid.xdmf/.h5   displacement, velocity, von Mises stress, J every output.every steps;

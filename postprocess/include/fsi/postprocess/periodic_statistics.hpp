@@ -1,13 +1,13 @@
 #pragma once
 // Statistics of the periodic state of a coupled run, as Turek & Hron define them
-// (shared/reference/turek_hron.yaml): over the last full periods of a signal,
+// (Turek & Hron 2006; docs/validation.md): over the last full periods of a signal,
 //   mean = (max + min) / 2,  amplitude = (max - min) / 2,  frequency = 1 / period.
 //
 // The window is detected, never hand-picked:
-//  1. the midline m = (max + min) / 2 of the last third of the signal is crossed upwards once per
-//     period (crossing times by linear interpolation between samples); a crossing counts only
-//     after the signal has gone below m - hysteresis * (max - min) since the previous one, so noise
-//     near the midline cannot split a period;
+//  1. the midline m = (max + min) / 2 of the samples in the signal's tail (its last third by
+//     default, in time) is crossed upwards once per period (crossing times by linear interpolation
+//     between samples); a crossing counts only after the signal has gone below m - hysteresis *
+//     (max - min) since the previous one, so noise near the midline cannot split a period;
 //  2. each period k between two crossings has an amplitude A_k = (max_k - min_k) / 2;
 //  3. the state is periodic when the last two periods' amplitudes agree with the two before within
 //     `tolerance` (relative): |A_n - A_{n-2}| <= tol A_n and |A_{n-1} - A_{n-3}| <= tol A_{n-1};
@@ -31,12 +31,14 @@
 #include <string>
 #include <vector>
 
-namespace fsi::fluid {
+namespace fsi::postprocess {
 
 struct PeriodicSettings {
   double tolerance = 0.02;   ///< relative agreement of period amplitudes (step 3)
   int window_periods = 2;    ///< periods the statistics are taken over (step 4)
   double hysteresis = 0.05;  ///< fraction of the range a crossing must clear (step 1)
+  /// The tail of the record (a fraction of its duration) whose range gives the midline (step 1).
+  double midline_fraction = 1.0 / 3.0;
 };
 
 struct PeriodicSignalStatistics {
@@ -59,10 +61,24 @@ struct PeriodicSignalStatistics {
 };
 
 /// @brief Statistics of y(t) (t strictly increasing, same size as y) over its detected periodic
-/// window; see the file comment.
+/// window; see the file comment. Used by the coupled run's tip displacement and the standalone
+/// fluid's shedding analysis (periodic_analysis.hpp) as set by default, and by the standalone
+/// solid's tip statistics (solid/periodic_statistics.hpp) with hysteresis 0.125 and the midline of
+/// the record's second half.
 PeriodicSignalStatistics periodic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> y,
                                                     const PeriodicSettings& settings = {});
+
+/// @brief Smallest and largest value of a signal over a window, each refined by the parabola
+/// through the three samples around it (step 4).
+struct SignalRange {
+  double min = 0.0, max = 0.0;
+};
+
+/// @brief The refined range of y over the samples with t in [t_begin, t_end] (at least one): the
+/// other signals' statistics over the window a period signal set.
+SignalRange window_range(std::span<const double> t, std::span<const double> y, double t_begin,
+                         double t_end);
 
 struct HarmonicSettings {
   int harmonics = 10;       ///< K: harmonics of the base frequency kept
@@ -83,4 +99,4 @@ PeriodicSignalStatistics harmonic_signal_statistics(std::span<const double> t,
                                                     std::span<const double> base_crossings,
                                                     const HarmonicSettings& settings = {});
 
-}  // namespace fsi::fluid
+}  // namespace fsi::postprocess
