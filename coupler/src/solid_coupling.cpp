@@ -54,7 +54,7 @@ struct SolidCoupling::State {
 namespace {
 
 // Over all solid ranks the ids must be 0 .. N-1, each once. Gathered on rank 0: the solid mesh
-// is small (the seed's ratio is 1:200) and this runs once.
+// is small (Oks et al. 2022, §2.4, use 1:200) and this runs once.
 std::int64_t check_global_ids(MPI_Comm comm, std::span<const std::int64_t> ids) {
   const auto local_count = static_cast<long long>(ids.size());
   long long total = 0;

@@ -74,7 +74,7 @@ ButcherTableau make_tableau(std::string name, int order, std::vector<double> a,
     FSI_CHECK(std::abs(row - c[static_cast<std::size_t>(i)]) <= kTableauTolerance,
               where << ": c(" << i + 1 << ") = " << c[static_cast<std::size_t>(i)]
                     << " but the row sum of a is " << row
-                    << " (the seed requires c_i = sum_j a_ij)");
+                    << " (Oks et al. 2022, eq. 18, require c_i = sum_j a_ij)");
     FSI_CHECK(
         i == 0 ? c[0] == 0.0 : c[static_cast<std::size_t>(i)] > 0.0,
         where << ": c(" << i + 1 << ") = " << c[static_cast<std::size_t>(i)]

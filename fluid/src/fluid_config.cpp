@@ -338,19 +338,21 @@ FluidConfig read_fluid_config(Block root, const std::filesystem::path& config_fi
                                     .doc("kinematic viscosity nu")
                                     .positive()
                                     .required();
-  const std::string form = f.get<std::string>("viscous_form")
-                               .doc(
-                                   "laplacian: nu (grad u, grad v) (seed eq. 6, DFG do-nothing "
-                                   "outlet); symmetric: 2 nu (eps(u), eps(v))")
-                               .one_of({"laplacian", "symmetric"})
-                               .or_default("laplacian");
+  const std::string form =
+      f.get<std::string>("viscous_form")
+          .doc(
+              "laplacian: nu (grad u, grad v) (Oks et al. 2022, eq. 6, DFG do-nothing "
+              "outlet); symmetric: 2 nu (eps(u), eps(v))")
+          .one_of({"laplacian", "symmetric"})
+          .or_default("laplacian");
   c.viscous_form = form == "laplacian" ? ViscousForm::laplacian : ViscousForm::symmetric;
-  const std::string convection = f.get<std::string>("convection")
-                                     .doc(
-                                         "emac: the EMAC convective term (seed eq. 7); none: "
-                                         "Stokes flow")
-                                     .one_of({"emac", "none"})
-                                     .or_default("emac");
+  const std::string convection =
+      f.get<std::string>("convection")
+          .doc(
+              "emac: the EMAC convective term (Oks et al. 2022, eq. 7); none: "
+              "Stokes flow")
+          .one_of({"emac", "none"})
+          .or_default("emac");
   c.convection = convection == "emac" ? ConvectionForm::emac : ConvectionForm::none;
   c.initial_velocity = root.get<std::vector<double>>("initial_velocity")
                            .unit("m/s")

@@ -1,4 +1,4 @@
-// The explicit fractional-step Navier–Stokes solver (seed §2.1.3, eqs. 17–24).
+// The explicit fractional-step Navier–Stokes solver (Oks et al. 2022, §2.1.3, eqs. 17–24).
 #include "fsi/fluid/fluid_solver.hpp"
 
 #include <algorithm>

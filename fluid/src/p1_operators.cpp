@@ -1,5 +1,5 @@
-// P1 element kernels of the fluid (seed eqs. 7, 11–16, 24), exact integration on straight
-// simplices.
+// P1 element kernels of the fluid (Oks et al. 2022, eqs. 7, 11–16, 24), exact integration on
+// straight simplices.
 #include "fsi/fluid/p1_operators.hpp"
 
 #include <algorithm>

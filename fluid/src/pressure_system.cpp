@@ -1,4 +1,4 @@
-// The projection's pressure problem on the distributed mesh (seed eqs. 19, 22, 24).
+// The projection's pressure problem on the distributed mesh (Oks et al. 2022, eqs. 19, 22, 24).
 #include "fsi/fluid/pressure_system.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #pragma once
-// The time loop of the solid's coupled driver (seed Algorithm 1, solid side) with its recording
-// and its checks. Private to solid/src/coupled_*.cpp.
+// The time loop of the solid's coupled driver (Oks et al. 2022, Algorithm 1, solid side) with its
+// recording and its checks. Private to solid/src/coupled_*.cpp.
 //
 // The solid is small (~1/200 of the fluid): rank 0 of the solid program holds it whole and lists
 // every node to the coupler; further solid ranks hold no nodes and only take part in the

@@ -52,7 +52,7 @@ void read_material(Block b, SolidConfig& c) {
   const std::string law = b.get<std::string>("law")
                               .doc(
                                   "st_venant_kirchhoff (the Turek-Hron solid) or neo_hookean "
-                                  "(seed eq. 34)")
+                                  "(Oks et al. 2022, eq. 34)")
                               .one_of({"st_venant_kirchhoff", "neo_hookean"})
                               .required();
   c.law = law == "neo_hookean" ? MaterialLaw::neo_hookean : MaterialLaw::st_venant_kirchhoff;
@@ -136,7 +136,7 @@ void read_boundary_conditions(Block root, BoundaryConditions& bc) {
     const std::string where = where_of(item);
     item.variant("type")
         .doc("kind of condition")
-        .branch("fixed", "zero displacement (seed eq. 28 with d_D = 0)",
+        .branch("fixed", "zero displacement (Oks et al. 2022, eq. 28 with d_D = 0)",
                 [&](Block& v) {
                   bc.dirichlet.push_back({tag, read_components(v), {0.0, 0.0, 0.0}, where});
                 })
@@ -147,7 +147,7 @@ void read_boundary_conditions(Block root, BoundaryConditions& bc) {
                   bc.dirichlet.push_back(d);
                 })
         .branch(
-            "traction", "dead traction per unit reference area (seed eq. 29)",
+            "traction", "dead traction per unit reference area (Oks et al. 2022, eq. 29)",
             [&](Block& v) {
               bc.tractions.push_back({tag, read_vector(v, "value", "traction t_0", "Pa"), where});
             })
@@ -236,7 +236,8 @@ void read_dynamic(Block& root, SolidConfig& c) {
       t.get<double>("end_time").unit("s").doc("simulated end time").positive().required();
   c.time.max_steps =
       t.get<int>("max_steps").doc("stop after this many steps (0: no limit)").min(0).or_default(0);
-  Block n = root.block("newmark").doc("Newmark parameters (seed eqs. 42-43)").or_empty();
+  Block n =
+      root.block("newmark").doc("Newmark parameters (Oks et al. 2022, eqs. 42-43)").or_empty();
   c.newmark.beta = n.get<double>("beta")
                        .doc("0 < beta <= 1/2; 1/4 with gamma = 1/2: trapezoidal, undamped")
                        .greater_than(0.0)
@@ -267,8 +268,9 @@ SolidConfig read_solid_config(Block root, const std::filesystem::path& config_fi
   SolidConfig c;
   c.source = config_file.string();
   c.mesh = read_mesh(root.block("mesh").doc("the solid mesh").required(), config_file);
-  read_material(root.block("material").doc("hyperelastic material (seed eqs. 32-35)").required(),
-                c);
+  read_material(
+      root.block("material").doc("hyperelastic material (Oks et al. 2022, eqs. 32-35)").required(),
+      c);
   const auto body_force = root.get<std::vector<double>>("body_force")
                               .doc("body force per unit mass, e.g. gravity [0, -g] (default: none)")
                               .unit("m/s^2")

@@ -4,8 +4,8 @@
 // Per cell and quadrature point the reference gradients G = dW/dX and the weight w |det J_0| are
 // computed once (the reference configuration never changes); each evaluation then only forms
 //   F = I + d_e G                 (deformation gradient, d_e: the cell's nodal displacements)
-//   P^T = F S                     (first Piola-Kirchhoff stress, seed eq. 33)
-//   f_e += w F S G^T              (seed eq. 39)
+//   P^T = F S                     (first Piola-Kirchhoff stress, Oks et al. 2022, eq. 33)
+//   f_e += w F S G^T              (Oks et al. 2022, eq. 39)
 //   K_e += w (B^T D B + G S G^T (x) I)   (material and geometric tangent)
 // where B_a maps the nodal variation of node a to the Voigt variation of E: dE = sym(F^T grad dw).
 #include <memory>

@@ -255,7 +255,8 @@ void write_summary(Run& run, const fsi::common::RunDirectory& run_dir,
 }  // namespace
 
 fsi::common::config::Schema solid_config_schema() {
-  return {"solid", "solid.yaml: the hyperelastic solid (seed section 2.2), standalone or coupled",
+  return {"solid",
+          "solid.yaml: the hyperelastic solid (Oks et al. 2022, §2.2), standalone or coupled",
           [](fsi::common::config::Block& root) {
             (void)read_solid_config(root, "solid.yaml");
             (void)read_coupled_solid_settings(root);  // the coupled driver's block

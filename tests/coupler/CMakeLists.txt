@@ -1,4 +1,4 @@
-# Coupling-only tests: fake fields and forces, no physics (issue 5).
+# Coupling-only tests: fake fields and forces, no physics.
 #
 #  coupler_unit           serial: protocol encoding, settings hash, handshake comparison, address
 #                         files.

@@ -1,6 +1,6 @@
-// Exact identities of the P1 kernels (seed eqs. 7, 11–16, 24) on structured and perturbed meshes.
-// Each identity holds in exact arithmetic; the tolerances are a small multiple of the rounding of
-// sums over ~10^3 terms of O(1) numbers.
+// Exact identities of the P1 kernels (Oks et al. 2022, eqs. 7, 11–16, 24) on structured and
+// perturbed meshes. Each identity holds in exact arithmetic; the tolerances are a small multiple of
+// the rounding of sums over ~10^3 terms of O(1) numbers.
 #include <gtest/gtest.h>
 
 #include <cmath>

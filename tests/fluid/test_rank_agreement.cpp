@@ -99,7 +99,8 @@ void expect_agreement(const common::Mesh& global, PressureSolverType type) {
   std::printf("%d rank(s), %s: max |u_np - u_1| / max |u_1| = %.3e after 100 steps\n",
               common::comm_size(MPI_COMM_WORLD),
               type == PressureSolverType::direct ? "direct" : "amg_cg", diff / norm);
-  // Only summation order differs between rank counts; 1e-10 relative is the bound.
+  // Only summation order differs between rank counts; 1e-10 relative leaves room for summation
+  // order only.
   EXPECT_LT(diff / norm, 1e-10) << "max |u_np - u_1| / max |u_1|";
   EXPECT_NEAR(parallel.drag, serial.drag, 1e-10 * std::abs(serial.drag));
   EXPECT_GT(norm, 0.5);  // the flow did develop

@@ -1,4 +1,4 @@
-# Tests of the immersed FSI (issue 6): units of the coupled drivers, and whole coupled runs of the
+# Tests of the immersed FSI: units of the coupled drivers, and whole coupled runs of the
 # two programs through build/bin/fsirun on the tiny scene configs/fsi-tiny.
 
 # fsirun and fsi-plot-tip land in build/bin (scripts/CMakeLists.txt; it guards against a second

@@ -78,7 +78,7 @@ ModeRun run_mode(double rho_s, double rho_f, double volume, double added_mass_fa
 }
 
 TEST(ExtraInertia, CoupledModeAcceleratesWithTheSolidsWholeInertia) {
-  // The combined body must accelerate as F / (m_eff + dm) for every density ratio of the issue
+  // The combined body must accelerate as F / (m_eff + dm) for every density ratio tested
   // (0.5 to 10) and beyond, with or without the added mass of the surrounding flow (m_eff / rho_f V
   // = 1, 3). With the plain lagged force (w = 1) the ratio 10 multiplies the error by -9 per step.
   for (double ratio : {0.5, 0.8, 1.0, 2.0, 5.0, 10.0, 100.0}) {

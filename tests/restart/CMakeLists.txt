@@ -1,4 +1,4 @@
-# Checkpoint, restart and stop of the real programs (issue 7; docs/operations.md): restart_tests.sh
+# Checkpoint, restart and stop of the real programs (docs/operations.md): restart_tests.sh
 # runs fluid, solid and coupled fsi-tiny jobs (through build/bin/fsirun) and compares their
 # checkpoints with h5diff (hdf5-tools).
 if(NOT TARGET fluid OR NOT TARGET solid)
@@ -24,7 +24,7 @@ list(APPEND _cases "fluid_stop_sigint.np1|stop 1 fluid INT|mpi|1"
      "fsi_stop_sigterm_launcher.np1|fsi_stop 1 launcher|coupling|2"
      "fsi_kill_solid.np1|fsi_kill 1|coupling|2"
      "fsi_restart.step20.np1_to_np2|fsi 1 20 2|coupling|3"
-     # mpirun would take 2 x 20 s to end the survivor: the process watch must do it (issue 7).
+     # mpirun would take 2 x 20 s to end the survivor: the process watch must do it.
      "fsi_kill_solid_patient_mpirun.np1|fsi_kill 1 solid 20|coupling|2"
      "fsi_kill_fluid_patient_mpirun.np2|fsi_kill 2 fluid 20|coupling|3")
 

@@ -1,5 +1,5 @@
 // The coupling points of the immersed solid (solid/include/fsi/solid/coupling_points.hpp):
-//  * nodes: the maps are the identity (the seed's eqs. 49-52);
+//  * nodes: the maps are the identity (Oks et al. 2022, eqs. 49-52);
 //  * quadrature: a velocity field of the solid's own space is reproduced exactly by the L2
 //    projection, also on curved cells; the force map is the exact transpose (equal power on both
 //    sides) and conserves the total force; the points lie where the isoparametric map puts them.

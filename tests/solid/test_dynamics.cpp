@@ -1,6 +1,6 @@
-// Newmark dynamics (seed eqs. 41-43): the undamped trapezoidal rule (beta = 1/4, gamma = 1/2)
-// conserves the energy of a vibrating cantilever over 1000 steps; gamma > 1/2 dissipates it; the
-// frequency of a small vibration matches Euler-Bernoulli beam theory.
+// Newmark dynamics (Oks et al. 2022, eqs. 41-43): the undamped trapezoidal rule (beta = 1/4, gamma
+// = 1/2) conserves the energy of a vibrating cantilever over 1000 steps; gamma > 1/2 dissipates it;
+// the frequency of a small vibration matches Euler-Bernoulli beam theory.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
-// FSI mode (seed Algorithm 1, lines 11-12): moving the nodes with a velocity field and reading the
-// forces back. A bar stretched by a dead end traction to static equilibrium is reached again in
-// FSI mode by advancing with the velocity d_static / (n dt); its forces f = f_ext - f_int then
-// equal minus the static internal force, i.e. minus the nodal end loads.
+// FSI mode (Oks et al. 2022, Algorithm 1, lines 11-12): moving the nodes with a velocity field and
+// reading the forces back. A bar stretched by a dead end traction to static equilibrium is reached
+// again in FSI mode by advancing with the velocity d_static / (n dt); its forces f = f_ext - f_int
+// then equal minus the static internal force, i.e. minus the nodal end loads.
 #include <gtest/gtest.h>
 
 #include <cmath>

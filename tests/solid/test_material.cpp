@@ -1,5 +1,5 @@
-// Materials (seed eqs. 32-35): parameter conversions and their refusals, S = dpsi/dE and
-// D = dS/dE against central differences, rigid rotations stress-free, von Mises (eq. 56).
+// Materials (Oks et al. 2022, eqs. 32-35): parameter conversions and their refusals, S = dpsi/dE
+// and D = dS/dE against central differences, rigid rotations stress-free, von Mises (eq. 56).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

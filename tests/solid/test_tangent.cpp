@@ -108,7 +108,7 @@ TEST(SolidTangent, FollowerPressureLoadStiffness3D) {
 }
 
 TEST(SolidTangent, InternalForceIsGradientOfStrainEnergy) {
-  // f_int = dPsi/dd (seed eq. 39 from eq. 34): central differences of the energy.
+  // f_int = dPsi/dd (Oks et al. 2022, eq. 39 from eq. 34): central differences of the energy.
   for (const MaterialLaw law : {MaterialLaw::st_venant_kirchhoff, MaterialLaw::neo_hookean}) {
     const Material material(law, LameParameters::from_young_poisson(1.4e6, 0.4, "test"));
     const SolidModel model(testing::box_tet10(1, 1, 1, 1.0, 0.5, 0.4), material, 1000.0,

@@ -1,5 +1,5 @@
 #pragma once
-// The fluid program's end of the coupling (seed Algorithm 1 and eqs. 49-52; Figure 2).
+// The fluid program's end of the coupling (Oks et al. 2022, Algorithm 1 and eqs. 49-52; Figure 2).
 //
 //   fsi::coupler::FluidCoupling coupling(me, mesh, settings);   // handshake, boxes, ghost cells
 //   while (coupling.receive()) {            // x^n, f^n from the solid; locate (cached)

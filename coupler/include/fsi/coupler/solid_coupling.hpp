@@ -1,5 +1,5 @@
 #pragma once
-// The solid program's end of the coupling (seed Algorithm 1, eqs. 49-52; Figure 2).
+// The solid program's end of the coupling (Oks et al. 2022, Algorithm 1, eqs. 49-52; Figure 2).
 //
 //   fsi::coupler::SolidCoupling coupling(me, dim, my_global_node_ids, settings);  // handshake
 //   for (step ...) {

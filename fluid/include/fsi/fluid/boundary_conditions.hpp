@@ -1,7 +1,7 @@
 #pragma once
 // Boundary conditions on named boundary tags (Gmsh physical groups), as read from the config.
 //
-// Velocity (Dirichlet, seed eq. 3):
+// Velocity (Dirichlet, Oks et al. 2022, eq. 3):
 //   no_slip                 u = 0
 //   velocity                u = amplitude(t) * shape(x) * direction, with
 //                           shape = 1 (profile uniform) or the parabola that vanishes on the edges
@@ -14,7 +14,7 @@
 // Slip / symmetry:          u . n = 0, tangential traction free (the normal component is removed
 //                           after every projection; a slip tag must be flat or smooth: split it at
 //                           sharp edges).
-// Outlets (Neumann for u, seed eq. 4, Dirichlet for the pseudo-pressure in eqs. 19/22):
+// Outlets (Neumann for u, Oks et al. 2022, eq. 4, Dirichlet for the pseudo-pressure in eqs. 19/22):
 //   traction_free           (nu grad u - p I) n = 0 ("do-nothing"), Phi = 0 on the tag
 //   pressure                (nu grad u - p I) n = -p_out(t) n, Phi = p_out(t) / rho on the tag
 //

@@ -1,10 +1,11 @@
 #pragma once
-// Explicit Runge–Kutta schemes as Butcher tableaux (seed §2.1.3, eqs. 18–23).
+// Explicit Runge–Kutta schemes as Butcher tableaux (Oks et al. 2022, §2.1.3, eqs. 18–23).
 //
 // The fluid advances M du/dt = B(u) - G p with s explicit stages; each stage is projected onto the
 // (approximately) divergence-free space (eqs. 19–20), and so is the final combination (eqs. 21–23).
-// The seed defines c_i = sum_j a_ij; a tableau whose c disagrees is refused, because the stage
-// projection divides by c_i and the Dirichlet data of stage i are evaluated at t_n + c_i dt.
+// Oks et al. 2022 (eq. 18) define c_i = sum_j a_ij; a tableau whose c disagrees is refused, because
+// the stage projection divides by c_i and the Dirichlet data of stage i are evaluated at t_n + c_i
+// dt.
 #include <string>
 #include <string_view>
 #include <vector>

@@ -35,8 +35,8 @@ struct MeshSettings {
   common::GeoParameters parameters;  ///< .geo only: its other parameters (mesh.parameters)
 };
 
-/// @brief Fluid properties. The solver works with the kinematic pressure p/rho (seed eq. 1);
-/// pressures and forces are reported in physical units (times rho).
+/// @brief Fluid properties. The solver works with the kinematic pressure p/rho (Oks et al. 2022,
+/// eq. 1); pressures and forces are reported in physical units (times rho).
 struct FluidProperties {
   double density = 1.0;              ///< rho, kg/m^3
   double kinematic_viscosity = 0.0;  ///< nu, m^2/s

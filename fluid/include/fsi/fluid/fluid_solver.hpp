@@ -1,7 +1,8 @@
 #pragma once
-// The explicit fractional-step Navier–Stokes solver of seed §2.1: equal-order P1 velocity and
-// pressure, lumped mass, EMAC convection, an explicit Runge–Kutta tableau with a projection at
-// every stage (eqs. 18–23) and the assembled P1 Laplacian in place of D M^{-1} G (eq. 24).
+// The explicit fractional-step Navier–Stokes solver of Oks et al. 2022, §2.1: equal-order P1
+// velocity and pressure, lumped mass, EMAC convection, an explicit Runge–Kutta tableau with a
+// projection at every stage (eqs. 18–23) and the assembled P1 Laplacian in place of D M^{-1} G (eq.
+// 24).
 //
 // The pressure Phi is the full (kinematic) pseudo-pressure of eqs. 19–23, Phi = p/rho + O(dt), not
 // an increment: the momentum right-hand side B (eq. 17) carries no pressure term, and each stage

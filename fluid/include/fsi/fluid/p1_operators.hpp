@@ -42,10 +42,11 @@ class P1Operators {
   /// grad N_a of cell c: gradients(c)[dim*a + k] = d N_a / d x_k.
   const double* gradients(std::int32_t c) const { return grad_.data() + nv_ * dim_ * c; }
 
-  /// @brief Diagonal (lumped) mass, M_a = sum_e |e| / (d+1) (seed eq. 11, row-summed).
+  /// @brief Diagonal (lumped) mass, M_a = sum_e |e| / (d+1) (Oks et al. 2022, eq. 11, row-summed).
   void add_lumped_mass(std::span<double> mass) const;
 
-  /// @brief out -= K(u) u with K = K_conv + K_visc (seed eqs. 12–14) in the EMAC form (eq. 7):
+  /// @brief out -= K(u) u with K = K_conv + K_visc (Oks et al. 2022, eqs. 12–14) in the EMAC form
+  /// (eq. 7):
   ///   (C(u), N_a) = ( 2 eps(u) u + (div u) u , N_a ) - ( grad I_h(|u|^2 / 2) , N_a ),
   ///   viscous   nu (grad u, grad N_a)  or  2 nu (eps(u), eps(N_a e_i))  (ViscousForm).
   /// The kinetic-energy gradient is taken of the P1 interpolant of |u|^2/2, so that it is a
@@ -56,14 +57,14 @@ class P1Operators {
                         std::span<double> out,
                         ConvectionForm convection = ConvectionForm::emac) const;
 
-  /// @brief out += G phi, (G phi)_{a,i} = -(phi_h, d N_a / d x_i) (seed eq. 15).
+  /// @brief out += G phi, (G phi)_{a,i} = -(phi_h, d N_a / d x_i) (Oks et al. 2022, eq. 15).
   void add_gradient(std::span<const double> phi, std::span<double> out) const;
 
-  /// @brief out += D u, (D u)_a = (div u_h, N_a) (seed eq. 16).
+  /// @brief out += D u, (D u)_a = (div u_h, N_a) (Oks et al. 2022, eq. 16).
   void add_divergence(std::span<const double> u, std::span<double> out) const;
 
   /// @brief out += K_p phi with (K_p)_ab = (grad N_a, grad N_b): the P1 Laplacian, L = -K_p
-  /// (seed eq. 24), applied matrix-free.
+  /// (Oks et al. 2022, eq. 24), applied matrix-free.
   void add_laplacian(std::span<const double> phi, std::span<double> out) const;
 
   /// @brief The assembled K_p (local rows; ghost rows partial). Used by the pressure system.

@@ -1,5 +1,6 @@
 #pragma once
-// Solvers for the pressure Poisson problem of the projection (seed eqs. 19, 22 with L of eq. 24):
+// Solvers for the pressure Poisson problem of the projection (Oks et al. 2022, eqs. 19, 22 with L
+// of eq. 24):
 //
 //   K_p Phi = b,   K_p = (grad N_a, grad N_b)  (= -L),
 //

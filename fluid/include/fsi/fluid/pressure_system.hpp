@@ -1,6 +1,6 @@
 #pragma once
-// The pressure Poisson problem of the projection (seed eqs. 19 and 22, L of eq. 24) on a
-// distributed mesh: builds the SPD matrix of the free pressure nodes once, in rank-contiguous
+// The pressure Poisson problem of the projection (Oks et al. 2022, eqs. 19 and 22, L of eq. 24) on
+// a distributed mesh: builds the SPD matrix of the free pressure nodes once, in rank-contiguous
 // global numbering, and solves it every stage with the chosen PressureSolver.
 //
 //   K_p Phi = rhs  with  Phi = Phi_D on outlet nodes,  K_p = -L,

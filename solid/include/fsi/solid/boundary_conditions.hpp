@@ -1,12 +1,13 @@
 #pragma once
 // Boundary conditions and loads of the solid, on named mesh tags (Gmsh physical groups).
 //
-//  * Dirichlet (seed eq. 28): the nodes of a boundary tag (or a named point) have prescribed
+//  * Dirichlet (Oks et al. 2022, eq. 28): the nodes of a boundary tag (or a named point) have
+//  prescribed
 //    displacement components; "fixed" is the special case value = 0 for every component.
-//  * Body force b per unit mass (gravity), integrated as (N^A, rho_0 b_i) (seed eq. 40, first
-//  term).
+//  * Body force b per unit mass (gravity), integrated as (N^A, rho_0 b_i) (Oks et al. 2022, eq. 40,
+//  first term).
 //  * Surface traction t_0 per unit *reference* area on a boundary tag: a dead load
-//    (seed eq. 40, second term).
+//    (Oks et al. 2022, eq. 40, second term).
 //  * Follower pressure p per unit *current* area on a boundary tag: the force -p n da acts along
 //  the
 //    current normal, so it depends on the displacement and contributes a (generally unsymmetric)

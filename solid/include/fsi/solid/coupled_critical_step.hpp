@@ -11,13 +11,14 @@
 // coupled_extra_inertia.hpp follows only slowly).
 //
 // Why the shear and not the dilatational speed sqrt((lambda + 2 mu) / rho): the velocity that
-// moves the solid is the fluid's, projected to be divergence-free (seed eqs. 19-23), so the solid
-// deforms isochorically up to the projection's error and carries no dilatational waves (the seed
-// notes that the immersed solid is incompressible, sec. 3.1); the lambda part of its stress is
-// mostly a gradient that the pressure absorbs. Measured on configs/fsi-tiny (FSI3 flag, nu = 0.4,
-// solid h_min = 5.6 mm, fluid h = 20 mm): stable at dt = 1.6 h_min/c_s (2e-4 s), unstable at 2.0
-// (2.5e-4 s), where h_min/c_p = 5.1e-5 s would have been 4x too pessimistic. The coupled run's
-// safety factor (default 0.5) keeps a margin of about 3 for large strains, which stiffen the solid.
+// moves the solid is the fluid's, projected to be divergence-free (Oks et al. 2022, eqs. 19-23), so
+// the solid deforms isochorically up to the projection's error and carries no dilatational waves
+// (Oks et al. 2022 note that the immersed solid is incompressible, §3.1); the lambda part of its
+// stress is mostly a gradient that the pressure absorbs. Measured on configs/fsi-tiny (FSI3 flag,
+// nu = 0.4, solid h_min = 5.6 mm, fluid h = 20 mm): stable at dt = 1.6 h_min/c_s (2e-4 s), unstable
+// at 2.0 (2.5e-4 s), where h_min/c_p = 5.1e-5 s would have been 4x too pessimistic. The coupled
+// run's safety factor (default 0.5) keeps a margin of about 3 for large strains, which stiffen the
+// solid.
 #include <array>
 #include <cstdint>
 

@@ -1,9 +1,10 @@
 #pragma once
-// Where the immersed solid meets the fluid: at its nodes (seed eqs. 49-52, Algorithm 1), or at the
-// quadrature points of its cells (the immersed finite-element coupling of Griffith & Luo 2017,
-// the seed's ref. [64]).
+// Where the immersed solid meets the fluid: at its nodes (Oks et al. 2022, eqs. 49-52, Algorithm
+// 1), or at the quadrature points of its cells (the immersed finite-element coupling of Griffith &
+// Luo 2017, ref. [64] of Oks et al. 2022).
 //
-// nodes (the seed's scheme): the fluid velocity is interpolated at the solid nodes, u~_A = J u
+// nodes (the scheme of Oks et al. 2022): the fluid velocity is interpolated at the solid nodes,
+// u~_A = J u
 //   (eq. 49), and the nodal forces f_A are spread from the nodes with S = J^T (eq. 52).
 //
 // quadrature: the fluid velocity is interpolated at the points x_q = sum_A N_A(xi_q) x_A of a

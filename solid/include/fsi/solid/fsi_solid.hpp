@@ -1,7 +1,7 @@
 #pragma once
-// FSI mode of the solid (seed Algorithm 1, lines 10-13): the solid has no inertia or time
-// integrator of its own; the immersed coupling moves it with the fluid velocity interpolated at its
-// nodes and asks for the nodal forces it exerts back:
+// FSI mode of the solid (Oks et al. 2022, Algorithm 1, lines 10-13): the solid has no inertia or
+// time integrator of its own; the immersed coupling moves it with the fluid velocity interpolated
+// at its nodes and asks for the nodal forces it exerts back:
 //   advance(u~, dt):  d_n+1 = d_n + dt u~_n+1   (Algorithm 1, line 11; Dirichlet unknowns held)
 //   forces():         f = f_ext(d_n+1) - f_int(d_n+1) in the deformed state (line 12, eq. 37's
 //                     right-hand side minus internal force), to be spread with S = J^T (eq. 52).

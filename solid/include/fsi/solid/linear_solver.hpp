@@ -1,9 +1,9 @@
 #pragma once
 // Sparse direct solution of the Newton systems K du = -r of the solid.
 //
-// The solid is small (seed section 2.4: ~1/200 of the fluid) and its tangent changes every Newton
-// iteration, so a direct factorisation with the symbolic analysis (fill-reducing ordering) done
-// once per sparsity pattern and a numeric factorisation per iteration is the right tool. Three
+// The solid is small (Oks et al. 2022, §2.4: ~1/200 of the fluid) and its tangent changes every
+// Newton iteration, so a direct factorisation with the symbolic analysis (fill-reducing ordering)
+// done once per sparsity pattern and a numeric factorisation per iteration is the right tool. Three
 // back-ends:
 //  * cholmod   — CHOLMOD supernodal LL^T (SuiteSparse): for symmetric positive definite tangents
 //                (dead loads, Newmark's K + M / (beta dt^2)); if the factorisation reports the

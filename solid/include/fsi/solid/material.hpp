@@ -1,18 +1,20 @@
 #pragma once
-// Hyperelastic materials of the solid (seed section 2.2.1, eqs. 32-35), written in the reference
-// configuration: given the deformation gradient F they return the second Piola-Kirchhoff stress S
-// (eq. 32), the material tangent D = dS/dE (E = (C - I)/2) and the strain-energy density psi.
+// Hyperelastic materials of the solid (Oks et al. 2022, §2.2.1, eqs. 32-35), written in the
+// reference configuration: given the deformation gradient F they return the second Piola-Kirchhoff
+// stress S (eq. 32), the material tangent D = dS/dE (E = (C - I)/2) and the strain-energy density
+// psi.
 //
 // Two laws:
 //  * St Venant-Kirchhoff (the Turek-Hron solid):  psi = lambda/2 (tr E)^2 + mu E:E,
 //    S = lambda tr(E) I + 2 mu E,  D = lambda I(x)I + 2 mu II (constant).
-//  * compressible Neo-Hookean (seed eq. 34):  psi = lambda/2 (ln J)^2 - mu ln J + mu/2 (tr C - 3),
-//    S = lambda ln J C^-1 + mu (I - C^-1)  (seed eq. 35),
+//  * compressible Neo-Hookean (Oks et al. 2022, eq. 34):  psi = lambda/2 (ln J)^2 - mu ln J + mu/2
+//  (tr C - 3),
+//    S = lambda ln J C^-1 + mu (I - C^-1)  (Oks et al. 2022, eq. 35),
 //    D_IJKL = lambda C^-1_IJ C^-1_KL + (mu - lambda ln J)(C^-1_IK C^-1_JL + C^-1_IL C^-1_JK).
 //
 // 2D is plane strain: F = diag(F_2x2, 1), so C_33 = 1, E_33 = 0 and every in-plane formula above is
-// the 3D one restricted to the plane; the out-of-plane stress S_33 (needed by von Mises, seed eq.
-// 56) is returned separately.
+// the 3D one restricted to the plane; the out-of-plane stress S_33 (needed by von Mises, Oks et al.
+// 2022, eq. 56) is returned separately.
 //
 // Voigt order (engineering shear strains, tensor shear stresses):
 //   2D: (11, 22, 12)            3D: (11, 22, 33, 23, 13, 12)
@@ -86,7 +88,8 @@ template <int Dim>
 Eigen::Matrix3d cauchy_stress(const Eigen::Matrix<double, Dim, Dim>& F,
                               const MaterialResponse<Dim>& response);
 
-/// @brief von Mises stress sqrt(3/2 s:s) of a Cauchy stress, s its deviator (seed eq. 56).
+/// @brief von Mises stress sqrt(3/2 s:s) of a Cauchy stress, s its deviator (Oks et al. 2022, eq.
+/// 56).
 double von_mises(const Eigen::Matrix3d& sigma);
 
 }  // namespace fsi::solid

@@ -1,5 +1,5 @@
 #pragma once
-// Implicit Newmark time integration of M d'' + f_int(d) = f_ext(d) (seed eqs. 41-43):
+// Implicit Newmark time integration of M d'' + f_int(d) = f_ext(d) (Oks et al. 2022, eqs. 41-43):
 //   d_n+1 = d_n + dt v_n + dt^2 [(1/2 - beta) a_n + beta a_n+1]            (eq. 42)
 //   v_n+1 = v_n + dt [(1 - gamma) a_n + gamma a_n+1]                        (eq. 43)
 //   M a_n+1 + f_int(d_n+1) = f_ext(d_n+1)                                   (eq. 41)

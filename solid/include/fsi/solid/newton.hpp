@@ -1,6 +1,6 @@
 #pragma once
-// Newton-Raphson with the consistent tangent for the solid's nonlinear systems (seed section 2.2.3:
-// "solved ... using the iterative Newton-Raphson algorithm").
+// Newton-Raphson with the consistent tangent for the solid's nonlinear systems (Oks et al. 2022,
+// §2.2.3: "solved ... using the iterative Newton-Raphson algorithm").
 //
 // Convergence needs BOTH
 //   |r|_2   <= max(residual_tolerance * |r_0|_2, absolute_residual_tolerance * force_scale)   and

@@ -1,8 +1,8 @@
 #pragma once
-// The discrete solid (seed section 2.2.2): a tri6 (2D, plane strain) or tet10 (3D) mesh in its
+// The discrete solid (Oks et al. 2022, §2.2.2): a tri6 (2D, plane strain) or tet10 (3D) mesh in its
 // reference configuration, a hyperelastic material, the reference density rho_0 and the boundary
 // conditions. It evaluates, for a nodal displacement vector d, the terms of the semi-discrete
-// equation of motion  M d'' + f_int(d) = f_ext(d)  (seed eq. 37):
+// equation of motion  M d'' + f_int(d) = f_ext(d)  (Oks et al. 2022, eq. 37):
 //   * f_int^A_i = (dW^A/dX_k, P_ki)  with P = S F^T the nominal stress (eqs. 33, 39);
 //   * f_ext = (W^A, rho_0 b) + traction + follower pressure (eq. 40 and boundary_conditions.hpp);
 //   * the consistent tangent K = d(f_int - f_ext)/dd = material part (B^T D B) + geometric part
@@ -87,9 +87,10 @@ class SolidModel {
   /// Set the prescribed unknowns of d to load_factor * their value; free ones are left alone.
   void apply_prescribed(double load_factor, std::span<double> d) const;
 
-  /// @brief f_int(d) (seed eq. 39). Throws InvertedElementError when det F <= 0.
+  /// @brief f_int(d) (Oks et al. 2022, eq. 39). Throws InvertedElementError when det F <= 0.
   void internal_force(std::span<const double> d, std::span<double> f_int) const;
-  /// @brief load_factor * f_ext(d) (seed eq. 40 plus follower pressure on the current surface).
+  /// @brief load_factor * f_ext(d) (Oks et al. 2022, eq. 40 plus follower pressure on the current
+  /// surface).
   void external_force(std::span<const double> d, double load_factor, std::span<double> f_ext) const;
   /// @brief Static residual r = f_int(d) - load_factor f_ext(d), zero on prescribed unknowns, and,
   /// when K is not null, the consistent tangent dr/dd in K (pattern of make_matrix(); prescribed
