@@ -256,20 +256,35 @@ QuantitySettings read_quantities(Block q, int dim_hint) {
                         .required();
     fs.reference_velocity = f.get<double>("reference_velocity")
                                 .unit("m/s")
-                                .doc("U of c = 2F/(rho U^2 L)")
+                                .doc("U of c = 2F/(rho U^2 L) or c = 2F/(rho U^2 A)")
                                 .positive()
                                 .optional();
     fs.reference_length = f.get<double>("reference_length")
                               .unit("m")
-                              .doc("L of c = 2F/(rho U^2 L) (D in 2D, D H in 3D)")
+                              .doc(
+                                  "L of c = 2F/(rho U^2 L): D in 2D (forces per unit depth); "
+                                  "not with reference_area")
                               .positive()
                               .optional();
+    fs.reference_area = f.get<double>("reference_area")
+                            .unit("m^2")
+                            .doc(
+                                "A of c = 2F/(rho U^2 A): the projected area D H of a 3D body; "
+                                "not with reference_length")
+                            .positive()
+                            .optional();
     fs.drag_direction =
         f.get<std::vector<double>>("drag_direction").doc("unit drag direction").or_default({});
     fs.lift_direction =
         f.get<std::vector<double>>("lift_direction").doc("unit lift direction").or_default({});
-    f.check(fs.reference_velocity.has_value() == fs.reference_length.has_value(),
-            "reference_length", "and reference_velocity go together (both or neither)");
+    f.check(!(fs.reference_length && fs.reference_area), "reference_area",
+            "and reference_length exclude each other (a length in 2D, an area in 3D)");
+    const bool has_measure = fs.reference_length || fs.reference_area;
+    f.check(!fs.reference_velocity || has_measure, "reference_velocity",
+            "needs a reference_length (2D) or reference_area (3D) for the coefficients");
+    f.check(fs.reference_velocity || !has_measure,
+            fs.reference_length ? "reference_length" : "reference_area",
+            "needs a reference_velocity for the coefficients");
     s.forces.push_back(std::move(fs));
   }
   (void)dim_hint;

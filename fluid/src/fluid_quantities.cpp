@@ -145,7 +145,8 @@ std::vector<std::pair<std::string, double>> FluidQuantities::summary() const {
       out.emplace_back(columns_[c] + "_mean", s.mean);
       out.emplace_back(columns_[c] + "_amplitude", s.amplitude);
     }
-    if (settings_.forces.size() == 1 && settings_.forces[0].reference_velocity) {
+    // St = f L / U needs a length: a force normalised by an area has none.
+    if (settings_.forces.size() == 1 && settings_.forces[0].reference_length) {
       const auto& f = settings_.forces[0];
       out.emplace_back("strouhal", a.frequency * *f.reference_length / *f.reference_velocity);
     }

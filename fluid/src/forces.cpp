@@ -55,9 +55,10 @@ std::vector<BodyForce> ReactionForces::compute(std::span<const double> reaction)
       f.drag += f.force[k] * s.drag_direction[k];
       f.lift += f.force[k] * s.lift_direction[k];
     }
-    if (s.reference_velocity && s.reference_length) {
-      const double q =
-          0.5 * density_ * *s.reference_velocity * *s.reference_velocity * *s.reference_length;
+    // The reference measure: a length for a 2D force (per unit depth), an area in 3D.
+    const std::optional<double> measure = s.reference_area ? s.reference_area : s.reference_length;
+    if (s.reference_velocity && measure) {
+      const double q = 0.5 * density_ * *s.reference_velocity * *s.reference_velocity * *measure;
       f.drag_coefficient = f.drag / q;
       f.lift_coefficient = f.lift / q;
       f.has_coefficients = true;

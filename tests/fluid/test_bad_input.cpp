@@ -144,6 +144,21 @@ TEST(BadInput, ProbeNamesOfThePressureDifference) {
   expect_error([&] { read(yaml); }, {"quantities.pressure_difference", "'b'"});
 }
 
+TEST(BadInput, ForceReferenceLengthAndAreaExcludeEachOther) {
+  const std::string force = "quantities:\n  forces: [{name: body, boundaries: [bottom], ";
+  const std::string both =
+      kValid + force + "reference_velocity: 1, reference_length: 0.1, reference_area: 0.04}]\n";
+  expect_error([&] { read(both); }, {"quantities.forces", "reference_area", "exclude each other"});
+  const std::string no_measure = kValid + force + "reference_velocity: 1}]\n";
+  expect_error([&] { read(no_measure); },
+               {"reference_velocity", "reference_length (2D) or reference_area (3D)"});
+  const std::string area = kValid + force + "reference_velocity: 0.2, reference_area: 0.041}]\n";
+  const FluidConfig config = read(area);
+  ASSERT_EQ(config.quantities.forces.size(), 1u);
+  EXPECT_EQ(config.quantities.forces[0].reference_area, 0.041);
+  EXPECT_FALSE(config.quantities.forces[0].reference_length.has_value());
+}
+
 // mesh.parameters: the .geo's other numbers by name, from the file and from --set; the names
 // themselves are checked by the mesher against the .geo (tests/mesh/gmsh_mesher_test.cpp).
 TEST(MeshParameters, AreReadFromTheFileAndFromSet) {

@@ -73,8 +73,9 @@ struct OutputSettings {
 struct ForceSettings {
   std::string name;  ///< column prefix: "<name>_drag", "<name>_lift"
   std::vector<std::string> boundaries;
-  std::optional<double> reference_velocity;  ///< U for c = 2 F / (rho U^2 L)
-  std::optional<double> reference_length;    ///< L (D in 2D; D*H in 3D)
+  std::optional<double> reference_velocity;  ///< U for c = 2 F / (rho U^2 L) or 2 F / (rho U^2 A)
+  std::optional<double> reference_length;    ///< L: D in 2D (a force per unit depth)
+  std::optional<double> reference_area;      ///< A: D*H of a 3D body (exclusive with L)
   std::vector<double> drag_direction;        ///< default e_x
   std::vector<double> lift_direction;        ///< default e_y
 };
