@@ -29,6 +29,11 @@ foreach(np 1 2)
   fsi_set_mpi_env(fluid_regression_dfg_2d_1.np${np})
   set_tests_properties(fluid_regression_dfg_2d_1.np${np} PROPERTIES LABELS "regression"
                        PROCESSORS ${np} TIMEOUT 300)
+  add_test(NAME fluid_regression_dfg_3d_1z.np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/program_tests.sh dfg3d $<TARGET_FILE:fluid> ${np})
+  fsi_set_mpi_env(fluid_regression_dfg_3d_1z.np${np})
+  set_tests_properties(fluid_regression_dfg_3d_1z.np${np} PROPERTIES LABELS "regression"
+                       PROCESSORS ${np} TIMEOUT 300)
 endforeach()
 fsi_add_mpi_gtest(NAME fluid_pressure_solvers SOURCES test_pressure_solvers.cpp
                   LIBS fsi_fluid_test_support RANKS 1 2 LABELS mpi)
