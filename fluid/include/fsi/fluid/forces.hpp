@@ -28,7 +28,7 @@ struct BodyForce {
   std::array<double, 3> force{0, 0, 0};  ///< N (N/m in 2D)
   double drag = 0.0;                     ///< force . drag_direction
   double lift = 0.0;                     ///< force . lift_direction
-  double drag_coefficient = 0.0;         ///< 2 drag / (rho U^2 L), when a reference is configured
+  double drag_coefficient = 0.0;  ///< 2 drag / (rho U^2 L) or (rho U^2 A), when a reference is set
   double lift_coefficient = 0.0;
   bool has_coefficients = false;
 };
