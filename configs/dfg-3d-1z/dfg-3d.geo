@@ -10,7 +10,7 @@
 // growing by `growth` per unit distance from it up to h_far, and at most h_wake in the box of the
 // near wake. Parameters (ONELAB "Parameters/<name>"; fluid.yaml mesh.size sets h, the others are
 // set by name in mesh.parameters, e.g. --set mesh.parameters.h_far=0.03):
-DefineConstant[ h = {0.01, Name "Parameters/h"} ];
+DefineConstant[ h = {0.007, Name "Parameters/h"} ];
 DefineConstant[ h_wake = {2 * h, Name "Parameters/h_wake"} ];
 DefineConstant[ h_far = {4 * h, Name "Parameters/h_far"} ];
 DefineConstant[ growth = {0.2, Name "Parameters/growth"} ];
