@@ -7,6 +7,8 @@ fsi_add_gtest(NAME solid_material SOURCES test_material.cpp LIBS fsi::solid LABE
 fsi_add_gtest(NAME solid_tangent SOURCES test_tangent.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_homogeneous SOURCES test_homogeneous.cpp LIBS fsi_solid_test_support
               LABELS unit)
+fsi_add_gtest(NAME solid_convergence_3d SOURCES test_convergence_3d.cpp LIBS fsi_solid_test_support
+              LABELS unit)
 fsi_add_gtest(NAME solid_dynamics SOURCES test_dynamics.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_newton SOURCES test_newton.cpp LIBS fsi_solid_test_support LABELS unit)
 fsi_add_gtest(NAME solid_fsi_mode SOURCES test_fsi_mode.cpp LIBS fsi_solid_test_support LABELS unit)
