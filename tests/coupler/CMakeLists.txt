@@ -70,3 +70,23 @@ add_test(NAME coupler_programs.spring-cylinder-socket
 set_tests_properties(coupler_programs.spring-cylinder-socket PROPERTIES LABELS "mpi;coupling"
                      TIMEOUT 60 PROCESSORS 2)
 fsi_set_mpi_env(coupler_programs.spring-cylinder-socket)
+
+# The 3D force path from a tet10 solid (nodal and quadrature-point coupling) to a tet4 fluid: the
+# total force is conserved on 1 and 2 fluid ranks (spreading_3d_test.cpp).
+add_executable(coupler_spreading_3d spreading_3d_test.cpp coupling_harness.cpp)
+target_link_libraries(coupler_spreading_3d PRIVATE fsi::coupler fsi_coupler_tools
+                      fsi_solid_test_support fsi_gtest_mpi_main)
+target_include_directories(coupler_spreading_3d PRIVATE ${_coupler_private})
+set_target_properties(coupler_spreading_3d PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/tests)
+foreach(nf IN ITEMS 1 2)
+  set(name coupler_spreading_3d.f${nf}s1)
+  math(EXPR np "${nf} + 1")
+  add_test(NAME ${name}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:coupler_spreading_3d> ${MPIEXEC_POSTFLAGS}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set_tests_properties(${name} PROPERTIES LABELS "mpi;coupling" TIMEOUT 120 PROCESSORS ${np}
+    ENVIRONMENT "${FSI_MPI_TEST_ENV};FSI_SOURCE_DIR=${PROJECT_SOURCE_DIR};FSI_BINARY_DIR=${PROJECT_BINARY_DIR};FSI_COUPLER_FLUID_RANKS=${nf};FSI_COUPLER_SOLID_RANKS=1")
+  fsi_fail_if_no_gtest_ran(${name})
+endforeach()
