@@ -163,6 +163,27 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
       const TagGeometry geo = tag_geometry(m.boundary_tag(spec.tag));
       FSI_CHECK(geo.facets > 0, spec.where << ": boundary tag '" << spec.tag
                                            << "' has no facets in the mesh " << m.source);
+      // A parabola vanishes across an axis only where the tag's rim on that axis is held by a
+      // condition applied before it (the no-slip walls an inlet meets): next to a slip wall (the
+      // z faces of a slab of a 2D channel) the inflow must not vanish, or the slab's flow would
+      // not be the 2D one. An axis with a tag node on either extreme plane that no earlier
+      // condition took is left out of the product.
+      std::vector<double> free_rim(static_cast<std::size_t>(dim_), 0.0);
+      if (pass == BoundaryType::velocity && spec.profile == VelocityProfile::parabolic) {
+        double extent_max = 0;
+        for (int k = 0; k < dim_; ++k)
+          extent_max = std::max(extent_max, geo.upper[k] - geo.lower[k]);
+        for (std::size_t a = 0; a < n; ++a) {
+          if (!mask[a] || velocity_dirichlet_[a])
+            continue;
+          for (int k = 0; k < dim_; ++k) {
+            const double x = m.node(static_cast<std::int32_t>(a))[k];
+            if (std::min(x - geo.lower[k], geo.upper[k] - x) <= 1e-9 * extent_max)
+              free_rim[static_cast<std::size_t>(k)] = 1.0;
+          }
+        }
+        common::global_max_in_place(mesh.comm, free_rim);
+      }
       VelocityGroup group;
       for (std::size_t a = 0; a < n; ++a) {
         if (mask[a] && !velocity_dirichlet_[a]) {
@@ -193,7 +214,8 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
         FSI_CHECK(dn > 0, spec.where << ": the direction of the velocity on '" << spec.tag
                                      << "' is zero (give a non-zero 'direction')");
         for (double& x : d) x /= dn;
-        // Parabola on the tangential axes of the tag's bounding box (axes with non-zero extent).
+        // Parabola on the tangential axes of the tag's bounding box (axes with non-zero extent)
+        // whose rim is held at zero (free_rim above).
         double extent_max = 0;
         for (int k = 0; k < dim_; ++k)
           extent_max = std::max(extent_max, geo.upper[k] - geo.lower[k]);
@@ -203,7 +225,7 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
           double s = 1.0;
           for (int k = 0; k < dim_; ++k) {
             const double extent = geo.upper[k] - geo.lower[k];
-            if (extent <= 1e-9 * extent_max)
+            if (extent <= 1e-9 * extent_max || free_rim[static_cast<std::size_t>(k)] > 0)
               continue;
             const double xi = (x[k] - geo.lower[k]) / extent;
             s *= 4.0 * xi * (1.0 - xi);

@@ -8,6 +8,8 @@ fsi_add_gtest(NAME fluid_tableau SOURCES test_butcher_tableau.cpp LIBS fsi_fluid
 target_sources(fsi_fluid_test_support PRIVATE taylor_green.cpp)
 fsi_add_mpi_gtest(NAME fluid_convergence SOURCES test_convergence.cpp LIBS fsi_fluid_test_support
                   RANKS 1 LABELS unit)
+fsi_add_mpi_gtest(NAME fluid_parabolic_slip_rim SOURCES test_parabolic_slip_rim.cpp
+                  LIBS fsi_fluid_test_support RANKS 1 2 LABELS mpi)
 fsi_add_mpi_gtest(NAME fluid_convergence_3d SOURCES test_convergence_3d.cpp
                   LIBS fsi_fluid_test_support RANKS 1 LABELS unit)
 fsi_add_gtest(NAME fluid_p1_operators SOURCES test_p1_operators.cpp LIBS fsi_fluid_test_support
