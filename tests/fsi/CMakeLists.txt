@@ -66,3 +66,25 @@ foreach(_case IN LISTS _fsi_program_cases)
   fsi_set_mpi_env(${_name})
   fsi_fail_if_no_gtest_ran(${_name})
 endforeach()
+
+# The 3D slab of fsi-tiny (configs/fsi-tiny-slab) against the 2D scene, and on 1 and 2 fluid ranks
+# (slab_program_test.cpp).
+add_executable(fsi_slab_test slab_program_test.cpp)
+target_link_libraries(fsi_slab_test PRIVATE fsi::fluid GTest::gtest GTest::gtest_main)
+set_target_properties(fsi_slab_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+if(TARGET fluid AND TARGET solid)
+  add_dependencies(fsi_slab_test fluid solid)
+endif()
+foreach(_case IN ITEMS "fsi_slab.follows_2d_np1|FsiSlab.FollowsThe2DSceneOnOneFluidRank"
+                       "fsi_slab.follows_2d_np2|FsiSlab.FollowsThe2DSceneOnTwoFluidRanks"
+                       "fsi_slab.rank_independence|FsiSlab.OneAndTwoFluidRanksAgreeAfter100Steps")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _filter)
+  add_test(NAME ${_name} COMMAND fsi_slab_test --gtest_filter=${_filter}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set_tests_properties(${_name} PROPERTIES LABELS "regression;coupling;mpi" TIMEOUT 300
+                       PROCESSORS 3)
+  fsi_set_mpi_env(${_name})
+  fsi_fail_if_no_gtest_ran(${_name})
+endforeach()
