@@ -38,16 +38,21 @@ struct CoupledRun {
 /// fsirun on configs/<scene> with `fluid_ranks` fluid ranks, `steps` steps of dt = 2e-5 s (both
 /// scenes at the same step: fixed, not the automatic one), into a fresh directory of the build
 /// tree.
-CoupledRun fsirun(const std::string& scene, int fluid_ranks, int steps) {
+/// points: the solid's coupling points (solid.coupling.points: nodes, the scenes' own, or
+/// quadrature).
+CoupledRun fsirun(const std::string& scene, int fluid_ranks, int steps,
+                  const std::string& points = "nodes") {
   CoupledRun run;
   run.dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" /
-            ("slab_" + scene + "_np" + std::to_string(fluid_ranks) + "_" + std::to_string(steps));
+            ("slab_" + scene + "_" + points + "_np" + std::to_string(fluid_ranks) + "_" +
+             std::to_string(steps));
   fs::remove_all(run.dir);
   std::ostringstream cmd;
   cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsirun").string() << "' '"
       << (env_path("FSI_SOURCE_DIR") / "configs" / scene).string() << "' --no-plot --output '"
       << run.dir.string() << "' --np-fluid " << fluid_ranks
-      << " --set time.dt=2e-5 --set time.end_time=" << 2e-5 * steps << " 2>&1";
+      << " --set time.dt=2e-5 --set time.end_time=" << 2e-5 * steps
+      << " --set solid.coupling.points=" << points << " 2>&1";
   FILE* pipe = popen(cmd.str().c_str(), "r");
   if (!pipe)
     return run;
@@ -81,10 +86,10 @@ constexpr double kSlabThickness = 0.04;  // configs/fsi-tiny-slab/fluid.geo: t =
 constexpr double kTipTolerance = 1e-3;
 constexpr double kForceTolerance = 5e-3;
 
-void expect_slab_follows_2d(int fluid_ranks) {
-  const CoupledRun flat = fsirun("fsi-tiny", fluid_ranks, 300);
+void expect_slab_follows_2d(int fluid_ranks, const std::string& points = "nodes") {
+  const CoupledRun flat = fsirun("fsi-tiny", fluid_ranks, 300, points);
   ASSERT_EQ(flat.status, 0) << flat.output;
-  const CoupledRun slab = fsirun("fsi-tiny-slab", fluid_ranks, 300);
+  const CoupledRun slab = fsirun("fsi-tiny-slab", fluid_ranks, 300, points);
   ASSERT_EQ(slab.status, 0) << slab.output;
 
   const QoiTable a = read_qoi_table(flat.dir / "solid-qoi.csv");
@@ -124,9 +129,9 @@ void expect_slab_follows_2d(int fluid_ranks) {
     EXPECT_LT(gap, kForceTolerance) << "row " << r;
   }
   std::printf(
-      "[ measured ] slab vs 2D on %d fluid rank(s): tip %.3e, tip_z %.3e of |u(A)|, "
-      "forces per depth %.3e of |(drag, lift)|\n",
-      fluid_ranks, worst_tip, worst_z, worst_force);
+      "[ measured ] slab vs 2D on %d fluid rank(s), %s coupling: tip %.3e, tip_z %.3e of "
+      "|u(A)|, forces per depth %.3e of |(drag, lift)|\n",
+      fluid_ranks, points.c_str(), worst_tip, worst_z, worst_force);
 }
 
 TEST(FsiSlab, FollowsThe2DSceneOnOneFluidRank) {
@@ -134,6 +139,13 @@ TEST(FsiSlab, FollowsThe2DSceneOnOneFluidRank) {
 }
 TEST(FsiSlab, FollowsThe2DSceneOnTwoFluidRanks) {
   expect_slab_follows_2d(2);
+}
+// The same with the solid coupled at its quadrature points (14 per tet10, 6 per tri6; the degree-4
+// rules of solid/coupling_points.hpp), same tolerances: measured 2026-12-19 the slab's tip within
+// 4.0e-4 and its forces within 3.8e-3 of the 2D run's, whose own mesh changes give 1.3e-4 / 1.4e-3
+// (solid 10 -> 11 mm) and 7.8e-3 / 1.9e-2 (fluid 20 -> 21 mm).
+TEST(FsiSlab, QuadratureCouplingFollowsThe2DSceneOnOneFluidRank) {
+  expect_slab_follows_2d(1, "quadrature");
 }
 
 // --- Rank independence of the 3D coupled run -------------------------------------------------
