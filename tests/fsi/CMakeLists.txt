@@ -78,7 +78,8 @@ endif()
 foreach(_case IN ITEMS "fsi_slab.follows_2d_np1|FsiSlab.FollowsThe2DSceneOnOneFluidRank"
                        "fsi_slab.follows_2d_np2|FsiSlab.FollowsThe2DSceneOnTwoFluidRanks"
                        "fsi_slab.quadrature_follows_2d_np1|FsiSlab.QuadratureCouplingFollowsThe2DSceneOnOneFluidRank"
-                       "fsi_slab.rank_independence|FsiSlab.OneAndTwoFluidRanksAgreeAfter100Steps")
+                       "fsi_slab.rank_independence|FsiSlab.OneAndTwoFluidRanksAgreeAfter100Steps"
+                       "fsi_slab.quadrature_rank_independence|FsiSlab.QuadratureCouplingOneAndTwoFluidRanksAgreeAfter100Steps")
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _filter)

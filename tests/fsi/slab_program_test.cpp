@@ -156,10 +156,10 @@ TEST(FsiSlab, QuadratureCouplingFollowsThe2DSceneOnOneFluidRank) {
 // row's own size (measured 2026-12-19). 1e-10 leaves room for other compilers, while any
 // partition-dependent term (a force counted on two ranks, a halo not updated) shows at the size
 // of the term itself.
-TEST(FsiSlab, OneAndTwoFluidRanksAgreeAfter100Steps) {
-  const CoupledRun one = fsirun("fsi-tiny-slab", 1, 100);
+void expect_rank_independence(const std::string& points) {
+  const CoupledRun one = fsirun("fsi-tiny-slab", 1, 100, points);
   ASSERT_EQ(one.status, 0) << one.output;
-  const CoupledRun two = fsirun("fsi-tiny-slab", 2, 100);
+  const CoupledRun two = fsirun("fsi-tiny-slab", 2, 100, points);
   ASSERT_EQ(two.status, 0) << two.output;
   double worst_tip = 0, worst_force = 0;
   const QoiTable a = read_qoi_table(one.dir / "solid-qoi.csv");
@@ -190,9 +190,18 @@ TEST(FsiSlab, OneAndTwoFluidRanksAgreeAfter100Steps) {
     EXPECT_LT(gap, 1e-10 * size) << "row " << r;
   }
   std::printf(
-      "[ measured ] slab on 1 vs 2 fluid ranks after 100 steps: tip %.3e, forces %.3e "
-      "(relative)\n",
-      worst_tip, worst_force);
+      "[ measured ] slab on 1 vs 2 fluid ranks after 100 steps, %s coupling: tip %.3e, forces "
+      "%.3e (relative)\n",
+      points.c_str(), worst_tip, worst_force);
+}
+
+TEST(FsiSlab, OneAndTwoFluidRanksAgreeAfter100Steps) {
+  expect_rank_independence("nodes");
+}
+// The quadrature-point coupling: the same reasoning and bound (measured 2.1e-14 tip, 2.3e-14
+// forces, 2026-12-19).
+TEST(FsiSlab, QuadratureCouplingOneAndTwoFluidRanksAgreeAfter100Steps) {
+  expect_rank_independence("quadrature");
 }
 
 }  // namespace
