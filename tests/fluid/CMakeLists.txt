@@ -10,6 +10,10 @@ fsi_add_gtest(NAME fluid_periodic_analysis SOURCES test_periodic_analysis.cpp LI
 target_sources(fsi_fluid_test_support PRIVATE taylor_green.cpp)
 fsi_add_mpi_gtest(NAME fluid_convergence SOURCES test_convergence.cpp LIBS fsi_fluid_test_support
                   RANKS 1 LABELS unit)
+fsi_add_mpi_gtest(NAME fluid_parabolic_slip_rim SOURCES test_parabolic_slip_rim.cpp
+                  LIBS fsi_fluid_test_support RANKS 1 2 LABELS mpi)
+fsi_add_mpi_gtest(NAME fluid_convergence_3d SOURCES test_convergence_3d.cpp
+                  LIBS fsi_fluid_test_support RANKS 1 LABELS unit)
 fsi_add_gtest(NAME fluid_p1_operators SOURCES test_p1_operators.cpp LIBS fsi_fluid_test_support
               LABELS unit)
 fsi_add_mpi_gtest(NAME fluid_rank_agreement SOURCES test_rank_agreement.cpp
