@@ -1,12 +1,19 @@
 # fsi::coupler — transports (MPMD intercommunicator, MPI port, TCP socket), handshake and protocol,
 # point location, transfer operators J and S = Jᵀ. Linked by both programs (and by third-party solids).
+# src/ is in layers, each a folder, each including only the ones before it (docs/developing.md):
+#   supervision  deadlines, watchdogs, partner liveness, collective failure agreement
+#   transport    links (MPI, TCP), connecting, tags and ABORT             (uses supervision)
+#   protocol     handshake, message bodies, settings, time-step agreement (uses transport)
+#   transfer     point location, ghost cells, the operators J and S       (uses protocol)
 # Only the common areas the coupler uses (errors/logging, mesh, halo exchange and MPI helpers), so
 # that work in progress elsewhere in common cannot break the coupler or the programs linking it.
 set(_coupler_common fsi_common_parallel fsi_common_mesh fsi_common_util)
-file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(_src)
   add_library(fsi_coupler STATIC ${_src})
   target_include_directories(fsi_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # Private headers are included by layer: "transport/link.hpp".
+  target_include_directories(fsi_coupler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(fsi_coupler PUBLIC ${_coupler_common})
   # The watchdog guarding MPI_Comm_accept/connect is a thread.
   find_package(Threads REQUIRED)

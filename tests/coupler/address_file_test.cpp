@@ -1,5 +1,5 @@
 // Address files: atomic publication, stale files, files of a running program (address_file.hpp).
-#include "address_file.hpp"
+#include "transport/address_file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -13,7 +13,7 @@
 #include "box_mesh.hpp"
 #include "coupling_harness.hpp"
 #include "fsi/common/error.hpp"
-#include "point_locator.hpp"
+#include "transfer/point_locator.hpp"
 
 namespace fsi::coupler::test {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "box_mesh.hpp"
 #include "fsi/common/distributed_mesh.hpp"
-#include "ghost_cells.hpp"
-#include "point_locator.hpp"
+#include "transfer/ghost_cells.hpp"
+#include "transfer/point_locator.hpp"
 
 namespace fsi::coupler::detail {
 namespace {

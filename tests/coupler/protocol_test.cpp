@@ -1,11 +1,10 @@
 // Protocol messages: round trips, and malformed input named in the error (protocol.hpp).
-#include "protocol.hpp"
-
 #include <gtest/gtest.h>
 
 #include "fsi/common/error.hpp"
 #include "fsi/coupler/step_control.hpp"
-#include "handshake.hpp"
+#include "protocol/handshake.hpp"
+#include "protocol/messages.hpp"
 
 namespace fsi::coupler::detail {
 namespace {
