@@ -1,4 +1,5 @@
-// Protocol messages: round trips, and malformed input named in the error (protocol.hpp).
+// Protocol messages: round trips, and malformed input named in the error (protocol/messages.hpp,
+// transport/wire.hpp).
 #include <gtest/gtest.h>
 
 #include "fsi/common/error.hpp"

@@ -1,4 +1,4 @@
-// Encoding and decoding of the protocol messages (protocol.hpp, docs/coupling-protocol.md).
+// Encoding and decoding of the protocol messages (messages.hpp, docs/coupling-protocol.md).
 #include "protocol/messages.hpp"
 
 #include <string_view>
@@ -9,38 +9,17 @@ namespace {
 // First 8 bytes of HELLO: tells a coupler peer from anything else that reached the port.
 constexpr std::string_view hello_magic = "fsi-cplr";
 
-Side decode_side(std::uint32_t code, const char* what) {
-  FSI_CHECK(code <= 1, what << ": invalid side code " << code << " (expected 0 fluid, 1 solid)");
-  return code == 0 ? Side::fluid : Side::solid;
-}
-
 void check_count(std::int64_t m, const std::string& what) {
   FSI_CHECK(m >= 0, what << ": negative node count " << m);
 }
 
 }  // namespace
 
-const char* tag_name(int tag) {
-  switch (tag) {
-    case tag_connect: return "CONNECT";
-    case tag_endpoints: return "ENDPOINTS";
-    case tag_ident: return "IDENT";
-    case tag_processes: return "PROCESSES";
-    case tag_hello: return "HELLO";
-    case tag_boxes: return "BOXES";
-    case tag_step: return "STEP";
-    case tag_velocity: return "VELOCITY";
-    case tag_bye: return "BYE";
-    case tag_abort: return "ABORT";
-    default: return "unknown message";
-  }
-}
-
 Bytes encode_hello(const Hello& hello) {
   ByteWriter w;
   w.put_raw(hello_magic);
   w.put(hello.version);
-  w.put(static_cast<std::uint32_t>(hello.side == Side::fluid ? 0 : 1));
+  w.put(encode_side(hello.side));
   w.put(hello.dim);
   w.put(hello.num_ranks);
   w.put(hello.solid_nodes);
@@ -161,23 +140,6 @@ Bye decode_bye(std::span<const std::byte> bytes, const std::string& what) {
   b.control = r.get<std::uint32_t>();
   r.expect_end();
   return b;
-}
-
-Bytes encode_abort(const Abort& abort) {
-  ByteWriter w;
-  w.put(static_cast<std::uint32_t>(abort.side == Side::fluid ? 0 : 1));
-  w.put(abort.rank);
-  w.put_string(abort.message);
-  return w.take();
-}
-
-Abort decode_abort(std::span<const std::byte> bytes) {
-  ByteReader r(bytes, "partner's ABORT message");
-  Abort a;
-  a.side = decode_side(r.get<std::uint32_t>(), "ABORT");
-  a.rank = r.get<std::uint32_t>();
-  a.message = r.get_string();
-  return a;
 }
 
 }  // namespace fsi::coupler::detail

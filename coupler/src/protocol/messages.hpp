@@ -1,37 +1,18 @@
 #pragma once
 // The coupling protocol's messages (docs/coupling-protocol.md is the specification; keep the two in
 // step). Each message is a tag and a little-endian payload; on MPI the tag is the MPI tag and the
-// payload an MPI_BYTE array, on TCP both travel in a 16-byte frame header (socket_io.hpp).
+// payload an MPI_BYTE array, on TCP both travel in a 16-byte frame header (socket_io.hpp). The
+// tags, the version and ABORT, which the links read themselves, are in transport/wire.hpp; here are
+// the bodies of the messages the coupling exchanges over a connected link.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "fsi/coupler/settings.hpp"
 #include "transport/byte_buffer.hpp"
+#include "transport/wire.hpp"  // tags, protocol_version, ABORT
 
 namespace fsi::coupler::detail {
-
-/// Version of the message layout; both sides must speak the same one.
-/// 2: STEP, VELOCITY and BYE end with a u32 step control (checkpoint/stop agreement).
-/// 3: PROCESSES (partner liveness) is exchanged on mpmd and split too, not only on mpi-port.
-inline constexpr std::uint32_t protocol_version = 3;
-
-/// Message tags (MPI tags on the MPI transports, the frame's tag field on TCP).
-enum Tag : std::int32_t {
-  tag_connect = 1,    ///< TCP only: solid rank 0 -> fluid rank 0, first frame
-  tag_endpoints = 2,  ///< TCP only: fluid rank 0 -> solid rank 0, the fluid ranks' addresses
-  tag_ident = 3,      ///< TCP only: solid rank s -> fluid rank f, first frame of a further link
-  tag_processes = 4,  ///< MPI ports only: rank 0 <-> rank 0, host and pid of every rank
-  tag_hello = 10,     ///< handshake, between rank 0 of each side, both directions
-  tag_boxes = 11,     ///< fluid rank 0 -> solid rank 0, once: every fluid rank's bounding box
-  tag_step = 20,      ///< every solid rank -> every fluid rank, once per step
-  tag_velocity = 21,  ///< every fluid rank -> every solid rank, once per step
-  tag_bye = 30,       ///< end of coupling: every rank -> every partner rank
-  tag_abort = 99,     ///< any rank -> any partner rank: this program stops
-};
-
-/// @brief Name of a tag for messages ("STEP", "VELOCITY", ...).
-const char* tag_name(int tag);
 
 /// @brief The handshake: what each side says about itself (HELLO).
 struct Hello {
@@ -79,14 +60,5 @@ struct Bye {
 };
 Bytes encode_bye(std::int64_t steps, std::uint32_t control = 0);
 Bye decode_bye(std::span<const std::byte> bytes, const std::string& what);
-
-/// @brief ABORT: who stops and why.
-struct Abort {
-  Side side = Side::fluid;
-  std::uint32_t rank = 0;
-  std::string message;
-};
-Bytes encode_abort(const Abort& abort);
-Abort decode_abort(std::span<const std::byte> bytes);
 
 }  // namespace fsi::coupler::detail

@@ -11,7 +11,6 @@
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
 #include "fsi/coupler/partner_gone.hpp"
-#include "transport/link.hpp"
 
 namespace fsi::coupler::detail {
 

@@ -9,6 +9,7 @@
 #include "supervision/process_watch.hpp"
 #include "transport/connect.hpp"
 #include "transport/mpi_link.hpp"
+#include "transport/process_exchange.hpp"
 
 namespace fsi::coupler::detail {
 namespace {

@@ -15,6 +15,7 @@
 #include "transport/address_file.hpp"
 #include "transport/connect.hpp"
 #include "transport/mpi_link.hpp"
+#include "transport/process_exchange.hpp"
 
 namespace fsi::coupler::detail {
 namespace {

@@ -10,11 +10,11 @@
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
-#include "protocol/messages.hpp"
 #include "supervision/collective.hpp"
 #include "transport/address_file.hpp"
 #include "transport/connect.hpp"
 #include "transport/socket_link.hpp"
+#include "transport/wire.hpp"
 
 namespace fsi::coupler::detail {
 namespace {

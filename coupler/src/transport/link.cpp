@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "fsi/common/error.hpp"
-#include "protocol/messages.hpp"
+#include "transport/wire.hpp"
 
 namespace fsi::coupler::detail {
 

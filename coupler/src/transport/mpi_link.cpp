@@ -7,8 +7,8 @@
 
 #include "fsi/common/error.hpp"
 #include "fsi/coupler/partner_gone.hpp"
-#include "protocol/messages.hpp"
 #include "supervision/deadline.hpp"
+#include "transport/wire.hpp"
 
 namespace fsi::coupler::detail {
 namespace {

@@ -3,9 +3,9 @@
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
-#include "protocol/messages.hpp"
 #include "transport/connect.hpp"
 #include "transport/link.hpp"
+#include "transport/wire.hpp"
 
 namespace fsi::coupler {
 

@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "fsi/common/error.hpp"
-#include "protocol/messages.hpp"
+#include "transport/wire.hpp"
 
 namespace fsi::coupler::detail {
 
