@@ -1,11 +1,13 @@
-# fsi::common — mesh, FE, config, I/O, partitioning, logging.
+# fsi::common — mesh, FE, config, the run (command line, run directory, timers, progress), I/O,
+# partitioning, logging.
 # Built as one static library per area (so an area under construction cannot break the others'
 # builds), gathered into the umbrella target fsi::common that the rest of the project links.
 # Public headers: common/include/fsi/common/*.hpp; sources: common/src/<area>/*.cpp.
 
-set(FSI_COMMON_AREAS util config mesh fe parallel io checkpoint)
+set(FSI_COMMON_AREAS util config run mesh fe parallel io checkpoint)
 set(_deps_util MPI::MPI_CXX Eigen3::Eigen)
 set(_deps_config fsi_common_util yaml-cpp)
+set(_deps_run fsi_common_util yaml-cpp)
 set(_deps_mesh fsi_common_util fsi_common_fe fsi_dep::gmsh)
 set(_deps_fe fsi_common_util)
 set(_deps_parallel fsi_common_mesh fsi_dep::metis)

@@ -1,19 +1,13 @@
-# Config layer, command line, run directory, timers, progress, whole report lines on stderr.
+# Config layer and whole report lines on stderr (the command line, run directory, timers and
+# progress are tested in tests/run).
 # Serial tests carry the label unit; the ones that need MPI run on 1 and 2 ranks (labels unit, mpi).
 fsi_add_gtest(NAME config_rules SOURCES test_config_rules.cpp LIBS fsi_common_config LABELS unit)
 fsi_add_gtest(NAME config_overrides SOURCES test_config_overrides.cpp LIBS fsi_common_config
               LABELS unit)
 fsi_add_gtest(NAME config_resolved_and_reference SOURCES test_config_resolved_and_reference.cpp
               LIBS fsi_common_config LABELS unit)
-fsi_add_gtest(NAME config_cli SOURCES test_cli.cpp LIBS fsi_common_config LABELS unit)
 fsi_add_gtest(NAME stderr_line SOURCES test_stderr_line.cpp LIBS fsi_common_util LABELS unit)
 fsi_add_gtest(NAME program_exit SOURCES test_program_exit.cpp LIBS fsi_common_util LABELS unit)
-fsi_add_mpi_gtest(NAME config_progress SOURCES test_progress.cpp LIBS fsi_common_config RANKS 1
-                  LABELS unit)
-fsi_add_mpi_gtest(NAME config_timer SOURCES test_timer.cpp LIBS fsi_common_config RANKS 1 2
-                  LABELS unit mpi)
-fsi_add_mpi_gtest(NAME config_run_directory SOURCES test_run_directory.cpp LIBS fsi_common_config
-                  RANKS 1 2 LABELS unit mpi)
 
 # ---- The config reference, docs/config.md ------------------------------------------------------
 # Each program adds itself, in its own CMakeLists.txt after add_executable():
@@ -24,7 +18,7 @@ fsi_add_mpi_gtest(NAME config_run_directory SOURCES test_run_directory.cpp LIBS 
 #   cmake --build <build> --target update_config_reference    rewrites docs/config.md
 #   ctest -R config_reference_uptodate                          fails when docs/config.md is stale
 add_executable(config_reference_example config_reference_example.cpp)
-target_link_libraries(config_reference_example PRIVATE fsi_common_config)
+target_link_libraries(config_reference_example PRIVATE fsi_common_config fsi_common_run)
 set_target_properties(config_reference_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                           ${PROJECT_BINARY_DIR}/tests)
 

@@ -4,8 +4,8 @@
 
 #include "fsi/common/config_block.hpp"
 #include "fsi/common/error.hpp"
+#include "fsi/common/suggest.hpp"
 #include "session.hpp"
-#include "suggest.hpp"
 
 namespace fsi::common::config {
 namespace {

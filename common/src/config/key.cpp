@@ -5,9 +5,9 @@
 
 #include "fsi/common/config_block.hpp"
 #include "fsi/common/error.hpp"
+#include "fsi/common/suggest.hpp"
 #include "scalar_text.hpp"
 #include "session.hpp"
-#include "suggest.hpp"
 
 namespace fsi::common::config {
 namespace {

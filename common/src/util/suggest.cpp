@@ -1,4 +1,4 @@
-#include "suggest.hpp"
+#include "fsi/common/suggest.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "fsi/common/error.hpp"
-#include "suggest.hpp"
+#include "fsi/common/suggest.hpp"
 
 namespace fsi::common::cli {
 namespace {
