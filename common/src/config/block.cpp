@@ -24,7 +24,7 @@ struct UnknownKey {
 
 std::string known_keys_hint(const std::string& key, const std::set<std::string>& read_keys) {
   const std::vector<std::string> known(read_keys.begin(), read_keys.end());
-  const std::string suggestion = detail::did_you_mean(key, known);
+  const std::string suggestion = common::did_you_mean(key, known);
   if (!suggestion.empty())
     return suggestion;
   if (known.empty())

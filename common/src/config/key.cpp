@@ -169,7 +169,7 @@ void check_element(const KeySpec& spec, const E& value, const std::string& locat
     return;
   if constexpr (std::is_same_v<E, std::string>) {
     std::string got = "(got '" + raw + "'";
-    if (auto match = detail::closest_match(raw, spec.choices))
+    if (auto match = common::closest_match(raw, spec.choices))
       got += "; did you mean '" + *match + "'?";
     raise(location + ": " + path + " " + violation + " " + got + ")");
   } else {

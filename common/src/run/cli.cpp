@@ -54,8 +54,7 @@ log::Level parse_level(const std::string& text) {
   if (text == "error")
     return log::Level::error;
   FSI_FAIL("command line: --log-level must be one of debug, info, warning, error (got '"
-           << text << "')"
-           << config::detail::did_you_mean(text, {"debug", "info", "warning", "error"}));
+           << text << "')" << common::did_you_mean(text, {"debug", "info", "warning", "error"}));
 }
 
 void apply(Options& options, const OptionSpec& option, const std::string& value) {
@@ -127,8 +126,7 @@ Options parse(const std::vector<std::string>& args) {
     const std::string name = arg.substr(0, equals);
     const OptionSpec* option = find_option(name);
     FSI_CHECK(option != nullptr, "command line: unknown option '"
-                                     << name << "'"
-                                     << config::detail::did_you_mean(name, option_names())
+                                     << name << "'" << common::did_you_mean(name, option_names())
                                      << "; see --help");
     std::string value;
     if (option->value == nullptr) {

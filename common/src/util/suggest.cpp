@@ -1,9 +1,10 @@
+// "Did you mean" suggestions (suggest.hpp).
 #include "fsi/common/suggest.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace fsi::common::config::detail {
+namespace fsi::common {
 namespace {
 
 std::string lowercase(std::string_view text) {
@@ -65,4 +66,4 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   return "";
 }
 
-}  // namespace fsi::common::config::detail
+}  // namespace fsi::common

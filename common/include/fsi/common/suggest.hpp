@@ -1,12 +1,13 @@
 #pragma once
-// "Did you mean" suggestions for unknown config keys, options and choices.
+// "Did you mean" suggestions for unknown config keys, command-line options and choices (the config
+// layer and the command line name a near miss the same way).
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace fsi::common::config::detail {
+namespace fsi::common {
 
 /// Optimal-string-alignment distance: insertions, deletions, substitutions and swaps of two
 /// adjacent characters each cost 1 ("tme" -> "time": 1, "outptu" -> "output": 1).
@@ -21,4 +22,4 @@ std::optional<std::string> closest_match(std::string_view word,
 /// " (did you mean 'x'?)" or "".
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
-}  // namespace fsi::common::config::detail
+}  // namespace fsi::common
