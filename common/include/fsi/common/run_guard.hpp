@@ -31,6 +31,7 @@
 
 #include "fsi/common/checkpoint.hpp"
 #include "fsi/common/error.hpp"
+#include "fsi/common/run_stopped.hpp"  // RunStopped, thrown by stop()
 #include "fsi/common/signals.hpp"
 
 namespace fsi::common {
@@ -58,18 +59,6 @@ CheckpointSettings read_checkpoint_settings(config::Block block);
 /// CheckpointIdentity::config_hash, to tell on restart whether the config changed. Not a
 /// cryptographic hash: it detects edits, not tampering.
 std::string config_fingerprint(std::string_view text);
-
-/// @brief The error a stopped run ends with: main() may exit with exit_code() (128 + signal, the
-/// shell's convention) instead of 1.
-class RunStopped : public Error {
- public:
-  RunStopped(const std::string& what, int signal) : Error(what), signal_(signal) {}
-  int signal() const { return signal_; }
-  int exit_code() const { return 128 + signal_; }
-
- private:
-  int signal_;
-};
 
 /// @brief Decides, once per step and identically on every rank, whether to checkpoint and stop.
 class RunGuard {

@@ -21,7 +21,7 @@
 #include <optional>
 
 #include "fsi/common/error.hpp"
-#include "fsi/common/run_guard.hpp"
+#include "fsi/common/run_stopped.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 #include "fsi/coupler/settings.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
-#include "fsi/common/run_guard.hpp"
+#include "fsi/common/run_stopped.hpp"
 #include "fsi/coupler/participant.hpp"
 #include "fsi/coupler/partner_gone.hpp"
 
