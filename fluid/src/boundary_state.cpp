@@ -38,6 +38,93 @@ void check_tag_exists(const common::Mesh& m, const std::string& tag, const std::
                  << " (it has: " << (names.empty() ? std::string("none") : names) << ")");
 }
 
+// The nodes of `mask` not claimed by an earlier condition, which they now belong to (a node keeps
+// the first condition that claims it).
+std::vector<std::int32_t> claim_nodes(const std::vector<char>& mask, std::vector<char>& claimed) {
+  std::vector<std::int32_t> nodes;
+  for (std::size_t a = 0; a < mask.size(); ++a) {
+    if (mask[a] && !claimed[a]) {
+      claimed[a] = 1;
+      nodes.push_back(static_cast<std::int32_t>(a));
+    }
+  }
+  return nodes;
+}
+
+// The unit direction of a velocity condition: the configured one, else the tag's inward normal
+// (minus its outward area-normal).
+std::vector<double> velocity_direction(const BoundaryConditionSpec& spec,
+                                       const std::vector<double>& area_normal) {
+  std::vector<double> d;
+  if (spec.direction) {
+    d = *spec.direction;
+  } else {
+    d = area_normal;
+    for (double& x : d) x = -x;
+  }
+  const double dn = norm(d);
+  FSI_CHECK(dn > 0, spec.where << ": the direction of the velocity on '" << spec.tag
+                               << "' is zero (give a non-zero 'direction')");
+  for (double& x : d) x /= dn;
+  return d;
+}
+
+// The profile of a velocity condition at x: 1 (uniform), or a parabola 4 xi (1 - xi) on each
+// tangential axis of the tag's bounding box (the axes with non-zero extent).
+class ProfileShape {
+ public:
+  ProfileShape(VelocityProfile profile, const std::vector<double>& lower,
+               const std::vector<double>& upper, int dim)
+      : profile_(profile), lower_(lower), upper_(upper), dim_(dim) {
+    for (int k = 0; k < dim_; ++k) extent_max_ = std::max(extent_max_, upper_[k] - lower_[k]);
+  }
+  double operator()(const double* x) const {
+    if (profile_ == VelocityProfile::uniform)
+      return 1.0;
+    double s = 1.0;
+    for (int k = 0; k < dim_; ++k) {
+      const double extent = upper_[k] - lower_[k];
+      if (extent <= 1e-9 * extent_max_)
+        continue;
+      const double xi = (x[k] - lower_[k]) / extent;
+      s *= 4.0 * xi * (1.0 - xi);
+    }
+    return s;
+  }
+
+ private:
+  VelocityProfile profile_;
+  const std::vector<double>& lower_;
+  const std::vector<double>& upper_;
+  int dim_;
+  double extent_max_ = 0;
+};
+
+// An orthonormal frame of the slip normals at node a (Gram-Schmidt over the tags in config order;
+// a normal (nearly) parallel to one already in the frame is left out). Empty: no slip normal.
+std::vector<std::vector<double>> slip_frame(const std::vector<std::vector<double>>& tag_normals,
+                                            std::size_t a, int dim) {
+  std::vector<std::vector<double>> frame;
+  for (const auto& normals : tag_normals) {
+    std::vector<double> v(normals.begin() + static_cast<std::ptrdiff_t>(dim * a),
+                          normals.begin() + static_cast<std::ptrdiff_t>(dim * (a + 1)));
+    const double len = norm(v);
+    if (len == 0)
+      continue;
+    for (double& x : v) x /= len;
+    for (const auto& q : frame) {
+      const double p = dot(v, q);
+      for (int k = 0; k < dim; ++k) v[k] -= p * q[k];
+    }
+    const double rest = norm(v);
+    if (rest < 0.1)
+      continue;  // (nearly) parallel to a normal already in the frame
+    for (double& x : v) x /= rest;
+    frame.push_back(v);
+  }
+  return frame;
+}
+
 }  // namespace
 
 const char* boundary_type_name(BoundaryType type) {
@@ -125,13 +212,26 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
                              std::span<const BoundaryConditionSpec> specs,
                              common::HaloExchange& halo)
     : mesh_(mesh), halo_(halo), dim_(mesh.local.dim) {
-  const common::Mesh& m = mesh.local;
-  const std::size_t n = static_cast<std::size_t>(m.num_nodes());
-  facet_cell_ = common::facet_to_cell(m).cell;
+  const std::size_t n = static_cast<std::size_t>(mesh.local.num_nodes());
+  facet_cell_ = common::facet_to_cell(mesh.local).cell;
   velocity_dirichlet_.assign(n, 0);
   pressure_dirichlet_.assign(n, 0);
 
+  check_conditions_against_mesh(specs);
+  bind_velocity_conditions(specs);
+  bind_slip_conditions(specs);
+  bind_outlets(specs);
+  for (const auto& spec : specs) {
+    FSI_ASSERT(
+        is_velocity_type(spec.type) || spec.type == BoundaryType::slip || is_outlet_type(spec.type),
+        "unhandled boundary type");
+  }
+}
+
+void BoundaryState::check_conditions_against_mesh(
+    std::span<const BoundaryConditionSpec> specs) const {
   // Checks every rank makes identically (the tag maps are the input mesh's on every rank).
+  const common::Mesh& m = mesh_.local;
   std::set<std::string> seen;
   for (const auto& spec : specs) {
     FSI_CHECK(seen.insert(spec.tag).second,
@@ -153,145 +253,135 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
                        << "(add {tag: " << name << ", type: no_slip | velocity | slip | "
                        << "traction_free | pressure})");
   }
+}
 
+BoundaryState::TagGeometry BoundaryState::tag_geometry_with_facets(
+    const BoundaryConditionSpec& spec) const {
+  const common::Mesh& m = mesh_.local;
+  TagGeometry geo = tag_geometry(m.boundary_tag(spec.tag));
+  FSI_CHECK(geo.facets > 0, spec.where << ": boundary tag '" << spec.tag
+                                       << "' has no facets in the mesh " << m.source);
+  return geo;
+}
+
+void BoundaryState::bind_velocity_conditions(std::span<const BoundaryConditionSpec> specs) {
   // Velocity Dirichlet: no_slip first, then velocity, each in config order; a node keeps the first.
   for (BoundaryType pass : {BoundaryType::no_slip, BoundaryType::velocity}) {
     for (const auto& spec : specs) {
       if (spec.type != pass)
         continue;
       const auto mask = tag_node_mask(spec.tag, spec.where);
-      const TagGeometry geo = tag_geometry(m.boundary_tag(spec.tag));
-      FSI_CHECK(geo.facets > 0, spec.where << ": boundary tag '" << spec.tag
-                                           << "' has no facets in the mesh " << m.source);
+      const TagGeometry geo = tag_geometry_with_facets(spec);
       VelocityGroup group;
-      for (std::size_t a = 0; a < n; ++a) {
-        if (mask[a] && !velocity_dirichlet_[a]) {
-          velocity_dirichlet_[a] = 1;
-          group.nodes.push_back(static_cast<std::int32_t>(a));
-        }
-      }
-      if (pass == BoundaryType::velocity && spec.function) {
-        group.function = spec.function;
-        // The speed bound of analytic data is unknown: sample it at the nodes at t = 0.
-        double speed = 0, u[3];
-        for (std::int32_t a : group.nodes) {
-          spec.function(0.0, m.node(a), u);
-          double u2 = 0;
-          for (int k = 0; k < dim_; ++k) u2 += u[k] * u[k];
-          speed = std::max(speed, std::sqrt(u2));
-        }
-        max_boundary_speed_ = std::max(max_boundary_speed_, common::global_max(mesh.comm, speed));
-      } else if (pass == BoundaryType::velocity) {
-        std::vector<double> d;
-        if (spec.direction) {
-          d = *spec.direction;
-        } else {
-          d = geo.area_normal;  // inward = minus the outward area-normal
-          for (double& x : d) x = -x;
-        }
-        const double dn = norm(d);
-        FSI_CHECK(dn > 0, spec.where << ": the direction of the velocity on '" << spec.tag
-                                     << "' is zero (give a non-zero 'direction')");
-        for (double& x : d) x /= dn;
-        // Parabola on the tangential axes of the tag's bounding box (axes with non-zero extent).
-        double extent_max = 0;
-        for (int k = 0; k < dim_; ++k)
-          extent_max = std::max(extent_max, geo.upper[k] - geo.lower[k]);
-        auto shape = [&](const double* x) {
-          if (spec.profile == VelocityProfile::uniform)
-            return 1.0;
-          double s = 1.0;
-          for (int k = 0; k < dim_; ++k) {
-            const double extent = geo.upper[k] - geo.lower[k];
-            if (extent <= 1e-9 * extent_max)
-              continue;
-            const double xi = (x[k] - geo.lower[k]) / extent;
-            s *= 4.0 * xi * (1.0 - xi);
-          }
-          return s;
-        };
-        double scale = 1.0;
-        if (spec.amplitude_kind == VelocityAmplitude::flow_rate) {
-          // Flux of the P1 interpolant of shape * d through the tag: exact for P1 data. Nodes a
-          // stronger condition took (the no-slip edge of the inlet) carry zero, as they will.
-          std::vector<char> in_group(n, 0);
-          for (std::int32_t a : group.nodes) in_group[static_cast<std::size_t>(a)] = 1;
-          double flux = 0;
-          for (std::int32_t f = 0; f < m.num_facets(); ++f) {
-            if (m.facet_tag[f] != m.boundary_tag(spec.tag))
-              continue;
-            const auto nf = facet_normal(f);
-            double mean_shape = 0;
-            for (int a = 0; a < dim_; ++a) mean_shape += in_group[m.facet(f)[a]] ? shape(m.node(m.facet(f)[a])) / dim_ : 0.0;
-            flux -= mean_shape * dot(d, nf);  // inward flux: minus the outward normal
-          }
-          flux = common::global_sum(mesh.comm, flux);
-          FSI_CHECK(std::abs(flux) > 1e-300,
-                    spec.where << ": the flow-rate tag '" << spec.tag
-                               << "' has no flux area along its direction (the velocity is "
-                                  "tangential to it)");
-          scale = 1.0 / flux;
-        }
-        double shape_max = 0;
-        group.shape.reserve(group.nodes.size() * static_cast<std::size_t>(dim_));
-        for (std::int32_t a : group.nodes) {
-          const double s = shape(m.node(a)) * scale;
-          shape_max = std::max(shape_max, std::abs(s));
-          for (int k = 0; k < dim_; ++k) group.shape.push_back(s * d[static_cast<std::size_t>(k)]);
-        }
-        group.amplitude = spec.amplitude;
-        shape_max = common::global_max(mesh.comm, shape_max);
-        max_boundary_speed_ = std::max(max_boundary_speed_, shape_max * spec.amplitude.max_abs());
-      }
+      group.nodes = claim_nodes(mask, velocity_dirichlet_);
+      if (pass == BoundaryType::velocity && spec.function)
+        bind_velocity_function(spec, group);
+      else if (pass == BoundaryType::velocity)
+        bind_velocity_profile(spec, geo, group);
       velocity_groups_.push_back(std::move(group));
     }
   }
+}
 
-  // Slip: per-node normals of every slip tag (area-weighted, summed over ranks), then an
-  // orthonormal frame per node when several slip tags meet (an edge of a 3D channel).
+void BoundaryState::bind_velocity_function(const BoundaryConditionSpec& spec,
+                                           VelocityGroup& group) {
+  const common::Mesh& m = mesh_.local;
+  group.function = spec.function;
+  // The speed bound of analytic data is unknown: sample it at the nodes at t = 0.
+  double speed = 0, u[3];
+  for (std::int32_t a : group.nodes) {
+    spec.function(0.0, m.node(a), u);
+    double u2 = 0;
+    for (int k = 0; k < dim_; ++k) u2 += u[k] * u[k];
+    speed = std::max(speed, std::sqrt(u2));
+  }
+  max_boundary_speed_ = std::max(max_boundary_speed_, common::global_max(mesh_.comm, speed));
+}
+
+void BoundaryState::bind_velocity_profile(const BoundaryConditionSpec& spec, const TagGeometry& geo,
+                                          VelocityGroup& group) {
+  const common::Mesh& m = mesh_.local;
+  const std::vector<double> d = velocity_direction(spec, geo.area_normal);
+  const ProfileShape shape(spec.profile, geo.lower, geo.upper, dim_);
+  const double scale = spec.amplitude_kind == VelocityAmplitude::flow_rate
+                           ? 1.0 / inflow_flux(spec, d, shape, group.nodes)
+                           : 1.0;
+  double shape_max = 0;
+  group.shape.reserve(group.nodes.size() * static_cast<std::size_t>(dim_));
+  for (std::int32_t a : group.nodes) {
+    const double s = shape(m.node(a)) * scale;
+    shape_max = std::max(shape_max, std::abs(s));
+    for (int k = 0; k < dim_; ++k) group.shape.push_back(s * d[static_cast<std::size_t>(k)]);
+  }
+  group.amplitude = spec.amplitude;
+  shape_max = common::global_max(mesh_.comm, shape_max);
+  max_boundary_speed_ = std::max(max_boundary_speed_, shape_max * spec.amplitude.max_abs());
+}
+
+template <class Shape>
+double BoundaryState::inflow_flux(const BoundaryConditionSpec& spec, const std::vector<double>& d,
+                                  const Shape& shape,
+                                  const std::vector<std::int32_t>& group_nodes) const {
+  // Flux of the P1 interpolant of shape * d through the tag: exact for P1 data. Nodes a stronger
+  // condition took (the no-slip edge of the inlet) carry zero, as they will.
+  const common::Mesh& m = mesh_.local;
+  std::vector<char> in_group(static_cast<std::size_t>(m.num_nodes()), 0);
+  for (std::int32_t a : group_nodes) in_group[static_cast<std::size_t>(a)] = 1;
+  double flux = 0;
+  for (std::int32_t f = 0; f < m.num_facets(); ++f) {
+    if (m.facet_tag[f] != m.boundary_tag(spec.tag))
+      continue;
+    const auto nf = facet_normal(f);
+    double mean_shape = 0;
+    for (int a = 0; a < dim_; ++a)
+      mean_shape += in_group[m.facet(f)[a]] ? shape(m.node(m.facet(f)[a])) / dim_ : 0.0;
+    flux -= mean_shape * dot(d, nf);  // inward flux: minus the outward normal
+  }
+  flux = common::global_sum(mesh_.comm, flux);
+  FSI_CHECK(std::abs(flux) > 1e-300, spec.where << ": the flow-rate tag '" << spec.tag
+                                                << "' has no flux area along its direction (the "
+                                                   "velocity is tangential to it)");
+  return flux;
+}
+
+std::vector<double> BoundaryState::slip_tag_normals(int tag) const {
+  // Area-weighted outward normals at the tag's nodes, summed over ranks.
+  const common::Mesh& m = mesh_.local;
+  std::vector<double> normals(
+      static_cast<std::size_t>(m.num_nodes()) * static_cast<std::size_t>(dim_), 0.0);
+  for (std::int32_t f = 0; f < m.num_facets(); ++f) {
+    if (m.facet_tag[f] != tag)
+      continue;
+    const auto nf = facet_normal(f);
+    for (int a = 0; a < dim_; ++a) {
+      for (int k = 0; k < dim_; ++k)
+        normals[static_cast<std::size_t>(dim_ * m.facet(f)[a] + k)] += nf[k];
+    }
+  }
+  halo_.reverse_sum(normals, dim_);
+  halo_.forward(normals, dim_);
+  return normals;
+}
+
+void BoundaryState::bind_slip_conditions(std::span<const BoundaryConditionSpec> specs) {
+  // Slip: per-node normals of every slip tag, then an orthonormal frame per node when several slip
+  // tags meet (an edge of a 3D channel). Velocity-Dirichlet nodes take no slip condition.
+  const common::Mesh& m = mesh_.local;
+  const std::size_t n = static_cast<std::size_t>(m.num_nodes());
   std::vector<std::vector<double>> tag_normals;
   std::vector<char> slip_mask(n, 0);
   for (const auto& spec : specs) {
     if (spec.type != BoundaryType::slip)
       continue;
     const auto mask = tag_node_mask(spec.tag, spec.where);
-    const int tag = m.boundary_tag(spec.tag);
-    std::vector<double> normals(n * static_cast<std::size_t>(dim_), 0.0);
-    for (std::int32_t f = 0; f < m.num_facets(); ++f) {
-      if (m.facet_tag[f] != tag)
-        continue;
-      const auto nf = facet_normal(f);
-      for (int a = 0; a < dim_; ++a) {
-        for (int k = 0; k < dim_; ++k)
-          normals[static_cast<std::size_t>(dim_ * m.facet(f)[a] + k)] += nf[k];
-      }
-    }
-    halo_.reverse_sum(normals, dim_);
-    halo_.forward(normals, dim_);
+    std::vector<double> normals = slip_tag_normals(m.boundary_tag(spec.tag));
     for (std::size_t a = 0; a < n; ++a) slip_mask[a] = slip_mask[a] || mask[a];
     tag_normals.push_back(std::move(normals));
   }
   for (std::size_t a = 0; a < n; ++a) {
     if (!slip_mask[a] || velocity_dirichlet_[a])
       continue;
-    std::vector<std::vector<double>> frame;
-    for (const auto& normals : tag_normals) {
-      std::vector<double> v(normals.begin() + static_cast<std::ptrdiff_t>(dim_ * a),
-                            normals.begin() + static_cast<std::ptrdiff_t>(dim_ * (a + 1)));
-      const double len = norm(v);
-      if (len == 0)
-        continue;
-      for (double& x : v) x /= len;
-      for (const auto& q : frame) {
-        const double p = dot(v, q);
-        for (int k = 0; k < dim_; ++k) v[k] -= p * q[k];
-      }
-      const double rest = norm(v);
-      if (rest < 0.1)
-        continue;  // (nearly) parallel to a normal already in the frame
-      for (double& x : v) x /= rest;
-      frame.push_back(v);
-    }
+    const auto frame = slip_frame(tag_normals, a, dim_);
     if (frame.empty())
       continue;
     slip_nodes_.push_back(static_cast<std::int32_t>(a));
@@ -302,54 +392,48 @@ BoundaryState::BoundaryState(const common::DistributedMesh& mesh,
       }
     }
   }
+}
 
+void BoundaryState::bind_outlets(std::span<const BoundaryConditionSpec> specs) {
   // Outlets: Dirichlet for Phi; pressure outlets also add their traction to the momentum.
   for (const auto& spec : specs) {
     if (!is_outlet_type(spec.type))
       continue;
     const auto mask = tag_node_mask(spec.tag, spec.where);
-    const TagGeometry geo = tag_geometry(m.boundary_tag(spec.tag));
-    FSI_CHECK(geo.facets > 0, spec.where << ": boundary tag '" << spec.tag
-                                         << "' has no facets in the mesh " << m.source);
+    tag_geometry_with_facets(spec);  // only to refuse a tag without facets
     OutletGroup group;
-    for (std::size_t a = 0; a < n; ++a) {
-      if (mask[a] && !pressure_dirichlet_[a]) {
-        pressure_dirichlet_[a] = 1;
-        group.nodes.push_back(static_cast<std::int32_t>(a));
-      }
-    }
+    group.nodes = claim_nodes(mask, pressure_dirichlet_);
     group.pressure =
         spec.type == BoundaryType::pressure ? spec.amplitude : TimeFunction::constant(0.0);
-    if (spec.type == BoundaryType::pressure && spec.amplitude.max_abs() != 0.0) {
-      // int_Gamma N_a n over this rank's facets (unassembled: added before the reverse sum).
-      const int tag = m.boundary_tag(spec.tag);
-      std::vector<double> weight(n * static_cast<std::size_t>(dim_), 0.0);
-      std::vector<char> touched(n, 0);
-      for (std::int32_t f = 0; f < m.num_facets(); ++f) {
-        if (m.facet_tag[f] != tag)
-          continue;
-        const auto nf = facet_normal(f);
-        for (int a = 0; a < dim_; ++a) {
-          const std::int32_t node = m.facet(f)[a];
-          touched[static_cast<std::size_t>(node)] = 1;
-          for (int k = 0; k < dim_; ++k)
-            weight[static_cast<std::size_t>(dim_ * node + k)] += nf[k] / dim_;
-        }
-      }
-      for (std::size_t a = 0; a < n; ++a) {
-        if (!touched[a])
-          continue;
-        group.traction_nodes.push_back(static_cast<std::int32_t>(a));
-        for (int k = 0; k < dim_; ++k) group.traction_weight.push_back(weight[dim_ * a + k]);
-      }
-    }
+    if (spec.type == BoundaryType::pressure && spec.amplitude.max_abs() != 0.0)
+      add_traction_weights(mesh_.local.boundary_tag(spec.tag), group);
     outlets_.push_back(std::move(group));
     has_outlet_ = true;
   }
-  for (const auto& spec : specs) {
-    FSI_ASSERT(
-        is_velocity_type(spec.type) || spec.type == BoundaryType::slip || is_outlet_type(spec.type),
-        "unhandled boundary type");
+}
+
+void BoundaryState::add_traction_weights(int tag, OutletGroup& group) const {
+  // int_Gamma N_a n over this rank's facets (unassembled: added before the reverse sum).
+  const common::Mesh& m = mesh_.local;
+  const std::size_t n = static_cast<std::size_t>(m.num_nodes());
+  std::vector<double> weight(n * static_cast<std::size_t>(dim_), 0.0);
+  std::vector<char> touched(n, 0);
+  for (std::int32_t f = 0; f < m.num_facets(); ++f) {
+    if (m.facet_tag[f] != tag)
+      continue;
+    const auto nf = facet_normal(f);
+    for (int a = 0; a < dim_; ++a) {
+      const std::int32_t node = m.facet(f)[a];
+      touched[static_cast<std::size_t>(node)] = 1;
+      for (int k = 0; k < dim_; ++k)
+        weight[static_cast<std::size_t>(dim_ * node + k)] += nf[k] / dim_;
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!touched[a])
+      continue;
+    group.traction_nodes.push_back(static_cast<std::int32_t>(a));
+    for (int k = 0; k < dim_; ++k) group.traction_weight.push_back(weight[dim_ * a + k]);
   }
 }
 

@@ -81,30 +81,27 @@ double peak_resident_megabytes() {
   return 0.0;
 }
 
-}  // namespace
-
-int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
-                      const std::vector<std::string>& command_line) {
-  common::Timers timers;
-  const int ranks = common::comm_size(comm);
-
-  // 1. The config, read and checked completely before anything is computed.
-  const auto doc = common::config::Document::from_file(options.config_file, options.overrides);
-  const FluidConfig config = common::config::read(doc, "fluid", [&](common::config::Block& root) {
-    return read_fluid_config(root, options.config_file);
-  });
+// 1. The config, read and checked completely before anything is computed; the run directory
+// holds it as resolved.
+common::RunDirectory create_run_directory(const common::cli::Options& options, MPI_Comm comm,
+                                          const std::vector<std::string>& command_line,
+                                          const common::config::Document& doc) {
   const auto dir =
       options.output_dir.value_or(common::default_output_directory(options.config_file));
-  const auto run = common::RunDirectory::create(comm, dir,
-                                                {.program = "fluid",
-                                                 .force = options.force,
-                                                 .config_file = options.config_file,
-                                                 .command_line = command_line});
+  auto run = common::RunDirectory::create(comm, dir,
+                                          {.program = "fluid",
+                                           .force = options.force,
+                                           .config_file = options.config_file,
+                                           .command_line = command_line});
   if (common::comm_rank(comm) == 0)
     run.write_file("config.resolved.yaml", doc.resolved_yaml());
   info("config ", options.config_file.string(), " resolved:\n", doc.resolved_yaml());
+  return run;
+}
 
-  // 2. Mesh: the scene's .geo at mesh.size (meshed on rank 0 into the run directory) or a .msh.
+// 2. Mesh: the scene's .geo at mesh.size (meshed on rank 0 into the run directory) or a .msh.
+common::DistributedMesh load_fluid_mesh(const FluidConfig& config, const common::RunDirectory& run,
+                                        MPI_Comm comm, common::Timers& timers) {
   common::DistributedMesh mesh;
   {
     common::ScopedTimer t(timers, "mesh");
@@ -116,12 +113,14 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
     common::check_cell_orientation(global);
     mesh = common::distribute(global, comm);
   }
-  const std::int64_t cells = mesh.num_global_cells;
-  info("mesh ", mesh.local.source, ": ", mesh.num_global_nodes, " nodes, ", cells, " cells (",
-       common::cell_type_name(mesh.local.cell_type), "), ", ranks, " rank(s)");
+  info("mesh ", mesh.local.source, ": ", mesh.num_global_nodes, " nodes, ", mesh.num_global_cells,
+       " cells (", common::cell_type_name(mesh.local.cell_type), "), ", common::comm_size(comm),
+       " rank(s)");
+  return mesh;
+}
 
-  // 3. Solver, quantities, outputs.
-  FluidSolver solver(mesh, config, &timers);
+// 3. What the solver was set up with, and the time step it will take against its limit.
+void log_solver_and_time_step(const FluidSolver& solver, const FluidConfig& config) {
   info("scheme ", config.time.tableau.name, " (", config.time.tableau.stages, " stages, order ",
        config.time.tableau.order, "); pressure solver ",
        solver.pressure_system().solver().description(), ", set up in ",
@@ -143,98 +142,132 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   } else {
     info("time step: adaptive, safety ", config.time.safety, " x the current limit");
   }
-  // Checkpoints and the stop signals; a restart resumes the state before any output is written.
-  const std::string config_hash = common::config_fingerprint(doc.resolved_yaml());
-  common::RunGuard guard(comm, config.checkpoint, run.path(),
-                         {.program = "fluid", .config_hash = config_hash});
-  if (options.restart_dir)
-    restore_fluid_state(*options.restart_dir, config_hash, solver);
-  StabilityMonitor monitor(solver, config.stability);
-  info("stability bounds: max |u| ", monitor.max_speed(), " m/s, max kinetic energy ",
-       monitor.max_kinetic_energy());
-  FluidQuantities quantities(solver, config.quantities);
-  common::QoiWriter qoi(comm, run.path() / "qoi.csv", quantities.columns());
-  common::XdmfWriter fields(mesh, run.path(), "fluid");
-  write_fields(fields, solver, config.output.vorticity);
+}
 
-  // 4. Time loop.
-  const double t_end = config.time.end_time;
-  const std::int64_t fixed_steps =
-      config.time.dt ? static_cast<std::int64_t>(std::ceil(t_end / *config.time.dt - 1e-9)) : -1;
-  double dt_min = HUGE_VAL, dt_max = 0, dt_sum = 0;
-  auto done = [&] {
-    if (config.time.max_steps > 0 && solver.steps() >= config.time.max_steps)
-      return true;
-    if (fixed_steps >= 0)
-      return solver.steps() >= fixed_steps;
-    return solver.time() >= t_end * (1 - 1e-12);
-  };
-  FSI_CHECK(!options.restart_dir || !done(),
+// The steps this run took (a restart resumes at first_step).
+struct StepSizes {
+  std::int64_t first_step = 0;
+  double min = HUGE_VAL, max = 0, sum = 0;
+};
+
+// What the time loop advances and writes, set up before the first step.
+struct TimeLoop {
+  const FluidConfig& config;
+  FluidSolver& solver;
+  common::Timers& timers;
+  common::RunGuard& guard;
+  StabilityMonitor& monitor;
+  FluidQuantities& quantities;
+  common::QoiWriter& qoi;
+  common::XdmfWriter& fields;
+};
+
+// A fixed step runs ceil(end_time / dt) steps (the last may pass end_time); adaptive: -1.
+std::int64_t fixed_step_count(const TimeSettings& time) {
+  return time.dt ? static_cast<std::int64_t>(std::ceil(time.end_time / *time.dt - 1e-9)) : -1;
+}
+
+// The run ends at time.max_steps, after the fixed step count, or at the first adaptive step at or
+// past end_time.
+bool reached_end(const FluidSolver& solver, const TimeSettings& time) {
+  if (time.max_steps > 0 && solver.steps() >= time.max_steps)
+    return true;
+  const std::int64_t fixed_steps = fixed_step_count(time);
+  if (fixed_steps >= 0)
+    return solver.steps() >= fixed_steps;
+  return solver.time() >= time.end_time * (1 - 1e-12);
+}
+
+// One step: advance, check and record, write the fields when due; last, the checkpoint and the
+// stop decision, so that a checkpoint holds a state whose outputs are written.
+void advance_one_step(TimeLoop& loop, StepSizes& sizes) {
+  FluidSolver& solver = loop.solver;
+  {
+    common::ScopedTimer t(loop.timers, "time step");
+    const double dt = choose_dt(solver, loop.config.time);
+    solver.step(dt);
+    sizes.min = std::min(sizes.min, dt);
+    sizes.max = std::max(sizes.max, dt);
+    sizes.sum += dt;
+  }
+  {
+    common::ScopedTimer t(loop.timers, "checks and quantities");
+    loop.monitor.check(solver);  // throws with a diagnosis before this step's output
+    const auto& row = loop.quantities.record(solver);
+    if (solver.steps() % loop.config.output.qoi_every == 0)
+      loop.qoi.write_row(row);
+  }
+  const OutputSettings& output = loop.config.output;
+  if (output.every > 0 && solver.steps() % output.every == 0) {
+    common::ScopedTimer t(loop.timers, "output");
+    write_fields(loop.fields, solver, output.vorticity);
+  }
+}
+
+void checkpoint_or_stop(TimeLoop& loop) {
+  FluidSolver& solver = loop.solver;
+  const common::RunGuard::Decision decision = loop.guard.after_step(solver.steps());
+  if (decision.checkpoint) {
+    common::ScopedTimer t(loop.timers, "checkpoint");
+    common::CheckpointWriter w = loop.guard.begin_checkpoint(solver.steps(), solver.time());
+    write_fluid_state(w, solver);
+    loop.guard.commit_checkpoint(w);
+  }
+  if (decision.stop) {
+    loop.fields.close();
+    loop.guard.stop(decision.stop, solver.steps(), solver.time());  // throws RunStopped
+  }
+}
+
+// 4. Time loop, then the final state's fields (unless the last step wrote them).
+StepSizes run_time_loop(TimeLoop& loop, MPI_Comm comm, bool restarted) {
+  FluidSolver& solver = loop.solver;
+  const TimeSettings& time = loop.config.time;
+  FSI_CHECK(!restarted || !reached_end(solver, time),
             "--restart: the checkpoint is at step "
                 << solver.steps() << ", t = " << solver.time()
-                << " s, the end of this run (time.end_time = " << t_end << " s, time.max_steps = "
-                << config.time.max_steps << "): raise time.end_time (or time.max_steps) to run on");
-  common::Progress progress(
-      comm,
-      {.label = "fluid", .t_start = solver.time(), .t_end = t_end, .step_start = solver.steps()});
-  const std::int64_t first_step = solver.steps();
-  while (!done()) {
-    {
-      common::ScopedTimer t(timers, "time step");
-      const double dt = choose_dt(solver, config.time);
-      solver.step(dt);
-      dt_min = std::min(dt_min, dt);
-      dt_max = std::max(dt_max, dt);
-      dt_sum += dt;
-    }
-    {
-      common::ScopedTimer t(timers, "checks and quantities");
-      monitor.check(solver);  // throws with a diagnosis before this step's output
-      const auto& row = quantities.record(solver);
-      if (solver.steps() % config.output.qoi_every == 0)
-        qoi.write_row(row);
-    }
-    if (config.output.every > 0 && solver.steps() % config.output.every == 0) {
-      common::ScopedTimer t(timers, "output");
-      write_fields(fields, solver, config.output.vorticity);
-    }
+                << " s, the end of this run (time.end_time = " << time.end_time
+                << " s, time.max_steps = " << time.max_steps
+                << "): raise time.end_time (or time.max_steps) to run on");
+  common::Progress progress(comm, {.label = "fluid",
+                                   .t_start = solver.time(),
+                                   .t_end = time.end_time,
+                                   .step_start = solver.steps()});
+  StepSizes sizes{.first_step = solver.steps()};
+  while (!reached_end(solver, time)) {
+    advance_one_step(loop, sizes);
     progress.update(solver.steps(), solver.time());
-    // Last in the step, so that a checkpoint holds a state whose outputs are written.
-    const common::RunGuard::Decision decision = guard.after_step(solver.steps());
-    if (decision.checkpoint) {
-      common::ScopedTimer t(timers, "checkpoint");
-      common::CheckpointWriter w = guard.begin_checkpoint(solver.steps(), solver.time());
-      write_fluid_state(w, solver);
-      guard.commit_checkpoint(w);
-    }
-    if (decision.stop) {
-      fields.close();
-      guard.stop(decision.stop, solver.steps(), solver.time());  // throws RunStopped
-    }
+    checkpoint_or_stop(loop);
   }
   progress.finish(solver.steps(), solver.time());
-  if (config.output.every == 0 || solver.steps() % config.output.every != 0) {
-    write_fields(fields, solver, config.output.vorticity);
+  const OutputSettings& output = loop.config.output;
+  if (output.every == 0 || solver.steps() % output.every != 0) {
+    write_fields(loop.fields, solver, output.vorticity);
   }
-  fields.close();
+  loop.fields.close();
+  return sizes;
+}
 
-  // 5. Summary.
-  common::SummaryWriter summary;
+// 5a. The run: scene, quantities, steps and sizes, mesh, scheme and the pressure solver's work.
+void summarise_run(common::SummaryWriter& summary, const TimeLoop& loop,
+                   const common::RunDirectory& run, const StepSizes& sizes,
+                   const common::DistributedMesh& mesh, int ranks) {
+  const FluidSolver& solver = loop.solver;
   summary.set("scene", run.path().filename().string());
-  for (const auto& [key, value] : quantities.summary()) summary.set(key, value);
-  summary.set("wall_time_s", timers.wall_s());
+  for (const auto& [key, value] : loop.quantities.summary()) summary.set(key, value);
+  summary.set("wall_time_s", loop.timers.wall_s());
   summary.set("steps", solver.steps());
   summary.set("end_time", solver.time());
-  const std::int64_t taken = solver.steps() - first_step;  // by this run (a restart resumes)
-  summary.set("dt", taken > 0 ? dt_sum / static_cast<double>(taken) : 0.0);
-  summary.set("dt_min", taken > 0 ? dt_min : 0.0);
-  summary.set("dt_max", dt_max);
+  const std::int64_t taken = solver.steps() - sizes.first_step;  // by this run (a restart resumes)
+  summary.set("dt", taken > 0 ? sizes.sum / static_cast<double>(taken) : 0.0);
+  summary.set("dt_min", taken > 0 ? sizes.min : 0.0);
+  summary.set("dt_max", sizes.max);
   summary.set("nodes", mesh.num_global_nodes);
-  summary.set("cells", cells);
+  summary.set("cells", mesh.num_global_cells);
   summary.set("ranks", ranks);
-  summary.set("scheme", config.time.tableau.name);
+  summary.set("scheme", loop.config.time.tableau.name);
   summary.set("pressure_solver",
-              config.pressure.type == PressureSolverType::direct ? "direct" : "amg_cg");
+              loop.config.pressure.type == PressureSolverType::direct ? "direct" : "amg_cg");
   const auto& stats = solver.pressure_system().solver().stats();
   summary.set("pressure_solves", stats.solves);
   summary.set("pressure_iterations_mean",
@@ -242,7 +275,13 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   summary.set("pressure_iterations_max", stats.max_iterations);
   summary.set("pressure_residual_max", stats.max_relative_residual);
   summary.set("pressure_setup_s", stats.setup_seconds);
-  // Speed: the time step and its parts from the timers (maximum over ranks), peak memory.
+}
+
+// 5b. Speed: the time step and its parts from the timers (maximum over ranks), peak memory.
+// @note Collective over comm.
+void summarise_speed(common::SummaryWriter& summary, const common::Timers& timers,
+                     const FluidSolver& solver, const common::DistributedMesh& mesh,
+                     MPI_Comm comm) {
   const auto rows = timers.rows(comm);
   auto total = [&](const std::string& path) {
     for (const auto& row : rows) {
@@ -264,6 +303,42 @@ int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
   const double peak_mb = common::global_sum(comm, peak_resident_megabytes());
   summary.set("peak_memory_mb", peak_mb);
   summary.set("bytes_per_node", 1e6 * peak_mb / static_cast<double>(mesh.num_global_nodes));
+}
+
+}  // namespace
+
+int run_fluid_program(const common::cli::Options& options, MPI_Comm comm,
+                      const std::vector<std::string>& command_line) {
+  common::Timers timers;
+  const auto doc = common::config::Document::from_file(options.config_file, options.overrides);
+  const FluidConfig config = common::config::read(doc, "fluid", [&](common::config::Block& root) {
+    return read_fluid_config(root, options.config_file);
+  });
+  const auto run = create_run_directory(options, comm, command_line, doc);
+  const common::DistributedMesh mesh = load_fluid_mesh(config, run, comm, timers);
+
+  FluidSolver solver(mesh, config, &timers);
+  log_solver_and_time_step(solver, config);
+  // Checkpoints and the stop signals; a restart resumes the state before any output is written.
+  const std::string config_hash = common::config_fingerprint(doc.resolved_yaml());
+  common::RunGuard guard(comm, config.checkpoint, run.path(),
+                         {.program = "fluid", .config_hash = config_hash});
+  if (options.restart_dir)
+    restore_fluid_state(*options.restart_dir, config_hash, solver);
+  StabilityMonitor monitor(solver, config.stability);
+  info("stability bounds: max |u| ", monitor.max_speed(), " m/s, max kinetic energy ",
+       monitor.max_kinetic_energy());
+  FluidQuantities quantities(solver, config.quantities);
+  common::QoiWriter qoi(comm, run.path() / "qoi.csv", quantities.columns());
+  common::XdmfWriter fields(mesh, run.path(), "fluid");
+  write_fields(fields, solver, config.output.vorticity);
+
+  TimeLoop loop{config, solver, timers, guard, monitor, quantities, qoi, fields};
+  const StepSizes sizes = run_time_loop(loop, comm, options.restart_dir.has_value());
+
+  common::SummaryWriter summary;
+  summarise_run(summary, loop, run, sizes, mesh, common::comm_size(comm));
+  summarise_speed(summary, timers, solver, mesh, comm);
   summary.write(comm, run.path() / "summary.yaml");
   for (const auto& line : quantities.report_lines()) info(line);
   info("wrote ", (run.path() / "summary.yaml").string(), ", qoi.csv, fluid.xdmf");

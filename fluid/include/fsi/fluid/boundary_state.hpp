@@ -65,6 +65,23 @@ class BoundaryState {
     std::vector<std::int32_t> traction_nodes;
     std::vector<double> traction_weight;  ///< dim per traction node: int_Gamma N_a n
   };
+  // The constructor's steps, in order (each collective over mesh.comm).
+  void check_conditions_against_mesh(std::span<const BoundaryConditionSpec> specs) const;
+  void bind_velocity_conditions(std::span<const BoundaryConditionSpec> specs);
+  void bind_slip_conditions(std::span<const BoundaryConditionSpec> specs);
+  void bind_outlets(std::span<const BoundaryConditionSpec> specs);
+  // Their parts.
+  TagGeometry tag_geometry_with_facets(const BoundaryConditionSpec& spec) const;
+  void bind_velocity_function(const BoundaryConditionSpec& spec, VelocityGroup& group);
+  void bind_velocity_profile(const BoundaryConditionSpec& spec, const TagGeometry& geo,
+                             VelocityGroup& group);
+  /// Inward flux of the P1 interpolant of shape * d through the tag over the group's nodes.
+  template <class Shape>
+  double inflow_flux(const BoundaryConditionSpec& spec, const std::vector<double>& d,
+                     const Shape& shape, const std::vector<std::int32_t>& group_nodes) const;
+  std::vector<double> slip_tag_normals(int tag) const;
+  void add_traction_weights(int tag, OutletGroup& group) const;
+
   const common::DistributedMesh& mesh_;
   common::HaloExchange& halo_;
   int dim_ = 0;
