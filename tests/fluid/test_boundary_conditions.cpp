@@ -16,12 +16,14 @@ namespace fsi::fluid {
 namespace {
 
 // Flux of u through the facets of `tag` (outward normal), summed over ranks.
-double flux(const common::DistributedMesh& mesh, const std::string& tag, std::span<const double> u) {
+double flux(const common::DistributedMesh& mesh, const std::string& tag,
+            std::span<const double> u) {
   const common::Mesh& m = mesh.local;
   const int d = m.dim, id = m.boundary_tag(tag);
   double q = 0;
   for (std::int32_t f = 0; f < m.num_facets(); ++f) {
-    if (m.facet_tag[f] != id) continue;
+    if (m.facet_tag[f] != id)
+      continue;
     const std::int32_t* v = m.facet(f);
     // Axis-aligned test meshes: |facet| and the normal from the facet's extent.
     double measure = 1, mean_un = 0;
@@ -34,12 +36,15 @@ double flux(const common::DistributedMesh& mesh, const std::string& tag, std::sp
     }
     int normal_axis = 0;
     for (int k = 0; k < d; ++k) {
-      if (hi[k] - lo[k] < 1e-12) normal_axis = k;
+      if (hi[k] - lo[k] < 1e-12)
+        normal_axis = k;
     }
     for (int k = 0; k < d; ++k) {
-      if (k != normal_axis) measure *= hi[k] - lo[k];
+      if (k != normal_axis)
+        measure *= hi[k] - lo[k];
     }
-    if (d == 3) measure *= 0.5;  // the boundary squares are split in two triangles
+    if (d == 3)
+      measure *= 0.5;  // the boundary squares are split in two triangles
     const double sign = lo[normal_axis] < 1e-12 ? -1.0 : 1.0;  // x = 0 faces point to -x
     for (int a = 0; a < d; ++a) mean_un += sign * u[d * v[a] + normal_axis] / d;
     q += measure * mean_un;
@@ -50,9 +55,11 @@ double flux(const common::DistributedMesh& mesh, const std::string& tag, std::sp
 std::vector<BoundaryConditionSpec> walls_except(const std::string& tag, int dim) {
   std::vector<BoundaryConditionSpec> specs;
   std::vector<std::string> tags = {"left", "right", "bottom", "top"};
-  if (dim == 3) tags.insert(tags.end(), {"front", "back"});
+  if (dim == 3)
+    tags.insert(tags.end(), {"front", "back"});
   for (const auto& t : tags) {
-    if (t == tag) continue;
+    if (t == tag)
+      continue;
     BoundaryConditionSpec bc;
     bc.tag = t;
     bc.type = t == "right" ? BoundaryType::traction_free : BoundaryType::no_slip;
@@ -102,7 +109,8 @@ TEST(BoundaryConditions, ParabolicPeakRampAndDirection) {
   const double ramp = 0.5 * (1 - std::cos(std::numbers::pi * 0.5 / 2.0));
   for (std::int32_t a = 0; a < mesh.num_local_nodes(); ++a) {
     const double* x = mesh.local.node(a);
-    if (x[0] != 0.0) continue;
+    if (x[0] != 0.0)
+      continue;
     // Inward normal of x = 0 is +x; the peak 2 m/s at y = 0.5.
     EXPECT_NEAR(u[2 * a], 2.0 * ramp * 4 * x[1] * (1 - x[1]), 1e-14);
     EXPECT_EQ(u[2 * a + 1], 0.0);
@@ -140,10 +148,10 @@ TEST(BoundaryConditions, PressureDrivenChannelApproachesPoiseuille) {
   FluidConfig c;
   c.source = "pressure channel";
   c.fluid.kinematic_viscosity = 1.0;
-  for (auto [tag, type] : {std::pair{"bottom", BoundaryType::no_slip},
-                           std::pair{"top", BoundaryType::no_slip},
-                           std::pair{"left", BoundaryType::pressure},
-                           std::pair{"right", BoundaryType::traction_free}}) {
+  for (auto [tag, type] :
+       {std::pair{"bottom", BoundaryType::no_slip}, std::pair{"top", BoundaryType::no_slip},
+        std::pair{"left", BoundaryType::pressure},
+        std::pair{"right", BoundaryType::traction_free}}) {
     BoundaryConditionSpec bc;
     bc.tag = tag;
     bc.type = type;
@@ -156,7 +164,8 @@ TEST(BoundaryConditions, PressureDrivenChannelApproachesPoiseuille) {
   double u_centre = 0;
   for (std::int32_t a = 0; a < mesh.num_owned_nodes; ++a) {
     const double* x = mesh.local.node(a);
-    if (std::abs(x[0] - 1.0) < 1e-12 && std::abs(x[1] - 0.5) < 1e-12) u_centre = solver.velocity()[2 * a];
+    if (std::abs(x[0] - 1.0) < 1e-12 && std::abs(x[1] - 0.5) < 1e-12)
+      u_centre = solver.velocity()[2 * a];
   }
   u_centre = common::global_sum(mesh.comm, u_centre);
   // P1 on 8 cells across the channel: a few per cent (measured below 2 %).

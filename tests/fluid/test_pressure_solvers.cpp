@@ -16,7 +16,9 @@
 namespace fsi::fluid {
 namespace {
 
-double exact(const double* x) { return std::cos(1.3 * x[0]) * std::sin(2.1 * x[1] + 0.4) + x[0]; }
+double exact(const double* x) {
+  return std::cos(1.3 * x[0]) * std::sin(2.1 * x[1] + 0.4) + x[0];
+}
 
 struct Outcome {
   double max_error = 0;
@@ -48,7 +50,8 @@ Outcome solve(int n, PressureSolverType type, bool with_outlet) {
   PressureSystem system(mesh, ops, bcs, mass, halo, settings);
 
   std::vector<double> phi_exact(nl), rhs(nl, 0.0), phi(nl, 0.0);
-  for (std::size_t a = 0; a < nl; ++a) phi_exact[a] = exact(mesh.local.node(static_cast<std::int32_t>(a)));
+  for (std::size_t a = 0; a < nl; ++a)
+    phi_exact[a] = exact(mesh.local.node(static_cast<std::int32_t>(a)));
   ops.add_laplacian(phi_exact, rhs);  // b = K_p Phi_exact, this rank's cell contributions
   system.solve(rhs, phi_exact, phi);
   Outcome out;

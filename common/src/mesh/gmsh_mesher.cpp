@@ -131,8 +131,7 @@ void check_parameters(const GmshMeshingOptions& opts) {
                                 << onelab_name(parameter)
                                 << "') is not declared by the .geo with DefineConstant "
                                    "(it declares: "
-                                << declared_parameters() << ")"
-                                << origin_of(opts, parameter));
+                                << declared_parameters() << ")" << origin_of(opts, parameter));
   }
 }
 

@@ -32,10 +32,10 @@ struct GmshMeshingOptions {
   /// parameter -> where it was set ("fluid.yaml:5:22: mesh.parameters.h_far"), named in the
   /// error for an undeclared one; a parameter without an entry is named alone
   std::map<std::string, std::string> parameter_origins;
-  int order = 1;                  ///< 1 (tri3/tet4) or 2 (tri6/tet10)
-  std::filesystem::path output;   ///< the .msh to write (format 4.1)
-  bool binary = false;            ///< write binary .msh instead of ASCII
-  int verbosity = 1;              ///< Gmsh General.Verbosity (1: errors only)
+  int order = 1;                 ///< 1 (tri3/tet4) or 2 (tri6/tet10)
+  std::filesystem::path output;  ///< the .msh to write (format 4.1)
+  bool binary = false;           ///< write binary .msh instead of ASCII
+  int verbosity = 1;             ///< Gmsh General.Verbosity (1: errors only)
 };
 
 /// @brief Mesh opts.geo and write opts.output (parent directories are created). Throws
@@ -48,9 +48,9 @@ struct MeshSpec {
   std::filesystem::path file;                ///< .msh (read as is) or .geo (meshed first)
   std::map<std::string, double> parameters;  ///< .geo only: see GmshMeshingOptions::parameters
   std::map<std::string, std::string> parameter_origins;  ///< .geo only: see GmshMeshingOptions
-  int order = 1;                             ///< .geo only: geometric order, 1 or 2
-  std::filesystem::path output_dir;          ///< .geo only: where <stem>.msh is written
-  bool binary = false;                       ///< .geo only: write the .msh in binary
+  int order = 1;                                         ///< .geo only: geometric order, 1 or 2
+  std::filesystem::path output_dir;                      ///< .geo only: where <stem>.msh is written
+  bool binary = false;                                   ///< .geo only: write the .msh in binary
 };
 
 /// @brief The .msh path that load_mesh reads for spec (spec.file itself, or
