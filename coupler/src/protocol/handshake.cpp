@@ -12,7 +12,7 @@ namespace fsi::coupler::detail {
 namespace {
 
 void broadcast_bytes(Bytes& bytes, MPI_Comm comm) {
-  long long size = static_cast<long long>(bytes.size());
+  auto size = static_cast<long long>(bytes.size());
   MPI_Bcast(&size, 1, MPI_LONG_LONG, 0, comm);
   bytes.resize(static_cast<std::size_t>(size));
   MPI_Bcast(bytes.data(), static_cast<int>(size), MPI_BYTE, 0, comm);

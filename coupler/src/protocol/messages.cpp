@@ -58,7 +58,7 @@ Hello decode_hello(std::span<const std::byte> bytes) {
 
 Bytes encode_boxes(int dim, const std::vector<double>& boxes) {
   ByteWriter w;
-  w.put(static_cast<std::uint32_t>(boxes.size() / (2 * dim)));
+  w.put(static_cast<std::uint32_t>(boxes.size() / (2 * static_cast<std::size_t>(dim))));
   w.put_array<double>(boxes);
   return w.take();
 }

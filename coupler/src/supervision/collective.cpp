@@ -7,7 +7,7 @@ void agree_on_failure(MPI_Comm comm, int failure, const std::string& message) {
   const int rank = common::comm_rank(comm);
   // Lowest failing rank: encode (failed ? rank : size) and take the minimum.
   const int size = common::comm_size(comm);
-  int mine = failure ? rank : size;
+  int mine = failure != 0 ? rank : size;
   int first = size;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
   if (first == size)

@@ -1,10 +1,10 @@
 // Partner process liveness (process_watch.hpp).
 #include "supervision/process_watch.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 
 namespace fsi::coupler::detail {
 

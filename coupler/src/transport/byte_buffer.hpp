@@ -92,7 +92,7 @@ class ByteReader {
     pos_ += size;
     return text;
   }
-  std::size_t remaining() const { return bytes_.size() - pos_; }
+  [[nodiscard]] std::size_t remaining() const { return bytes_.size() - pos_; }
   /// @brief Throw unless every byte was read (a longer message than its fields is malformed too).
   void expect_end() const {
     FSI_CHECK(remaining() == 0, what_ << ": " << remaining() << " unexpected trailing bytes");

@@ -28,9 +28,11 @@ class Link {
   virtual ~Link() = default;
   Link(const Link&) = delete;
   Link& operator=(const Link&) = delete;
+  Link(Link&&) = delete;
+  Link& operator=(Link&&) = delete;
 
   /// @brief Number of ranks of the partner program.
-  virtual int remote_size() const = 0;
+  [[nodiscard]] virtual int remote_size() const = 0;
 
   /// @brief Queue a message to partner rank dest and return at once; the link keeps the payload
   /// until it has left.
@@ -55,10 +57,12 @@ class Link {
   /// that being an error. MPI links disconnect here (collective with the partner).
   virtual void mark_finished() { finished_ = true; }
 
-  Side local_side() const { return local_side_; }
-  Side remote_side() const { return local_side_ == Side::fluid ? Side::solid : Side::fluid; }
-  int local_rank() const { return local_rank_; }
-  bool finished() const { return finished_; }
+  [[nodiscard]] Side local_side() const { return local_side_; }
+  [[nodiscard]] Side remote_side() const {
+    return local_side_ == Side::fluid ? Side::solid : Side::fluid;
+  }
+  [[nodiscard]] int local_rank() const { return local_rank_; }
+  [[nodiscard]] bool finished() const { return finished_; }
 
  protected:
   /// @brief Throw the error that an ABORT from partner rank source means.

@@ -19,7 +19,7 @@ class MpiLink final : public Link {
   MpiLink(MPI_Comm intercomm, Side local_side);
   ~MpiLink() override;
 
-  int remote_size() const override { return remote_size_; }
+  [[nodiscard]] int remote_size() const override { return remote_size_; }
   void send(int dest, int tag, Bytes payload) override;
   std::vector<Message> receive(std::span<const int> sources, double timeout,
                                const std::string& what) override;

@@ -16,7 +16,7 @@ class SocketLink final : public Link {
   SocketLink(std::vector<Socket> connections, Side local_side, int local_rank);
   ~SocketLink() override = default;
 
-  int remote_size() const override { return static_cast<int>(peers_.size()); }
+  [[nodiscard]] int remote_size() const override { return static_cast<int>(peers_.size()); }
   void send(int dest, int tag, Bytes payload) override;
   std::vector<Message> receive(std::span<const int> sources, double timeout,
                                const std::string& what) override;

@@ -14,8 +14,8 @@ namespace fsi::common {
 class RunStopped : public Error {
  public:
   RunStopped(const std::string& what, int signal) : Error(what), signal_(signal) {}
-  int signal() const { return signal_; }
-  int exit_code() const { return 128 + signal_; }
+  [[nodiscard]] int signal() const { return signal_; }
+  [[nodiscard]] int exit_code() const { return 128 + signal_; }
 
  private:
   int signal_;
