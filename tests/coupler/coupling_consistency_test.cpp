@@ -13,7 +13,7 @@
 #include "coupling_harness.hpp"
 #include "fsi/common/box_mesh.hpp"
 #include "fsi/common/error.hpp"
-#include "point_locator.hpp"
+#include "transfer/point_locator.hpp"
 
 namespace fsi::coupler::test {
 namespace {

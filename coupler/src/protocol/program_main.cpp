@@ -9,7 +9,7 @@
 #include "fsi/common/log.hpp"
 #include "fsi/common/program_exit.hpp"
 #include "fsi/common/program_rank.hpp"
-#include "fsi/common/run_guard.hpp"
+#include "fsi/common/run_stopped.hpp"
 #include "fsi/common/stderr_line.hpp"
 #include "fsi/coupler/coupling_config.hpp"
 #include "fsi/coupler/error_before_coupling.hpp"
