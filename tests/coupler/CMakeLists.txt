@@ -74,7 +74,7 @@ fsi_set_mpi_env(coupler_programs.spring-cylinder-socket)
 # The 3D force path from a tet10 solid (nodal and quadrature-point coupling) to a tet4 fluid: the
 # total force is conserved on 1 and 2 fluid ranks (spreading_3d_test.cpp).
 add_executable(coupler_spreading_3d spreading_3d_test.cpp coupling_harness.cpp)
-target_link_libraries(coupler_spreading_3d PRIVATE fsi::coupler fsi_coupler_tools
+target_link_libraries(coupler_spreading_3d PRIVATE fsi::coupler
                       fsi_solid_test_support fsi_gtest_mpi_main)
 target_include_directories(coupler_spreading_3d PRIVATE ${_coupler_private})
 set_target_properties(coupler_spreading_3d PROPERTIES RUNTIME_OUTPUT_DIRECTORY

@@ -68,7 +68,7 @@ endforeach()
 # The 3D slab of fsi-tiny (configs/fsi-tiny-slab) against the 2D scene, and on 1 and 2 fluid ranks
 # (slab_program_test.cpp).
 add_executable(fsi_slab_test slab_program_test.cpp)
-target_link_libraries(fsi_slab_test PRIVATE fsi::fluid GTest::gtest GTest::gtest_main)
+target_link_libraries(fsi_slab_test PRIVATE fsi::postprocess GTest::gtest GTest::gtest_main)
 set_target_properties(fsi_slab_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 if(TARGET fluid AND TARGET solid)
   add_dependencies(fsi_slab_test fluid solid)

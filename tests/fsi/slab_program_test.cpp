@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
-#include "fsi/fluid/coupled_qoi_table.hpp"
+#include "fsi/postprocess/qoi_table.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using fsi::fluid::QoiTable;
-using fsi::fluid::read_qoi_table;
+using fsi::postprocess::QoiTable;
+using fsi::postprocess::read_qoi_table;
 
 fs::path env_path(const char* name) {
   const char* value = std::getenv(name);

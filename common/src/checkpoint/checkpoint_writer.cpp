@@ -174,7 +174,8 @@ const std::filesystem::path& CheckpointWriter::commit() {
   collective_check(comm_, file_ >= 0, path_.string() + ": checkpoint committed twice");
   const herr_t closed = H5Fclose(file_);
   file_ = -1;
-  collective_check(comm_, closed >= 0, tmp_path_.string() + ": closing the checkpoint failed");
+  collective_output_check(comm_, closed >= 0,
+                          tmp_path_.string() + ": closing the checkpoint failed");
   std::string problem;
   if (comm_rank(comm_) == 0) {
     try {
@@ -191,7 +192,7 @@ const std::filesystem::path& CheckpointWriter::commit() {
       problem = e.what();
     }
   }
-  collective_check(comm_, problem.empty(), problem);
+  collective_output_check(comm_, problem.empty(), problem);
   return path_;
 }
 

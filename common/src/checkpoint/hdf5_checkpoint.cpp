@@ -131,7 +131,7 @@ void create_empty_dataset(MPI_Comm comm, hid_t file, const std::string& name, in
   const Handle dataset(H5Dcreate2(file, name.c_str(), integer ? H5T_STD_I64LE : H5T_IEEE_F64LE,
                                   space.get(), link_props.get(), H5P_DEFAULT, H5P_DEFAULT),
                        H5Dclose);
-  collective_check(comm, dataset.valid(), "HDF5: cannot create dataset " + name);
+  collective_output_check(comm, dataset.valid(), "HDF5: cannot create dataset " + name);
 }
 
 std::vector<std::string> group_members(hid_t file, const std::string& group) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "fsi/common/error.hpp"
-#include "suggest.hpp"
+#include "fsi/common/suggest.hpp"
 
 namespace fsi::common::config::detail {
 
@@ -149,7 +149,7 @@ std::string missing_required_message(const BlockState& block, const std::string&
   if (block.present && block.node.IsMap()) {
     for (auto it = block.node.begin(); it != block.node.end(); ++it) {
       const std::string written = it->first.Scalar();
-      if (block.read_keys.count(written) != 0 || !closest_match(written, {key}))
+      if (block.read_keys.count(written) != 0 || !common::closest_match(written, {key}))
         continue;
       typos += block.session->where(join_path(block.path, written), it->first.Mark()) +
                ": unknown key '" + written + "' in '" + block.session->display_name(block) +

@@ -1,16 +1,38 @@
 #include "hdf5_parallel.hpp"
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
+#include "fsi/common/write_failure.hpp"
 
 namespace fsi::common::hdf5 {
 namespace {
 
-/// Throw on every rank when a call failed on any rank.
+/// The operating system's word on the last failed call ("File too large") when it is still
+/// there; "" otherwise (MPI-IO rarely leaves it).
+std::string os_error() {
+  const int code = errno;
+  return code == 0 ? std::string() : std::strerror(code);
+}
+
+/// The file an HDF5 object belongs to, for messages.
+std::string file_name(hid_t object) {
+  const ssize_t length = H5Fget_name(object, nullptr, 0);
+  if (length <= 0)
+    return "(unnamed HDF5 file)";
+  std::string name(static_cast<std::size_t>(length) + 1, '\0');
+  H5Fget_name(object, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(length));
+  return name;
+}
+
+/// Throw OutputFailed on every rank when a write failed on any rank: the output cannot be kept
+/// (OutputFailed in error.hpp), with the file, what failed and why.
 void check(MPI_Comm comm, bool ok, const std::string& what) {
-  collective_check(comm, ok, what);
+  collective_output_check(comm, ok, what);
 }
 
 template <class T>
@@ -22,19 +44,27 @@ void write_rows_impl(MPI_Comm comm, hid_t file, const std::string& name, std::in
   const Handle file_space(H5Screate_simple(2, dims.data(), nullptr), H5Sclose);
   const Handle link_props(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(link_props.get(), 1);
+  errno = 0;
   const Handle dataset(H5Dcreate2(file, name.c_str(), file_type, file_space.get(), link_props.get(),
                                   H5P_DEFAULT, H5P_DEFAULT),
                        H5Dclose);
-  check(comm, dataset.valid(), "HDF5: cannot create dataset " + name);
+  check(comm, dataset.valid(),
+        dataset.valid() ? std::string()
+                        : file_name(file) + ": HDF5 cannot create dataset " + name + " (" +
+                              write_failure_cause(file_name(file), os_error()) + ")");
 
   const Handle memory_space =
       select_rows(file_space.get(), first_row, static_cast<std::int64_t>(rows.size()) / num_columns,
                   num_columns);
   const Handle transfer = collective_transfer();
   const T dummy{};  // HDF5 wants a valid pointer even when this rank writes nothing
+  errno = 0;
   const herr_t status = H5Dwrite(dataset.get(), memory_type, memory_space.get(), file_space.get(),
                                  transfer.get(), rows.empty() ? &dummy : rows.data());
-  check(comm, status >= 0, "HDF5: cannot write dataset " + name);
+  check(comm, status >= 0,
+        status >= 0 ? std::string()
+                    : file_name(file) + ": HDF5 cannot write dataset " + name + " (" +
+                          write_failure_cause(file_name(file), os_error()) + ")");
 }
 
 }  // namespace
@@ -87,7 +117,12 @@ void write_rows(MPI_Comm comm, hid_t file, const std::string& name, std::int64_t
 }
 
 void flush(MPI_Comm comm, hid_t file, const std::filesystem::path& path) {
-  check(comm, H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0, path.string() + ": HDF5 flush failed");
+  errno = 0;
+  const bool flushed = H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0;
+  check(comm, flushed,
+        flushed ? std::string()
+                : path.string() + ": HDF5 flush failed (" + write_failure_cause(path, os_error()) +
+                      ")");
 }
 
 }  // namespace fsi::common::hdf5

@@ -7,6 +7,7 @@
 #include "fsi/common/atomic_file.hpp"
 #include "fsi/common/error.hpp"
 #include "fsi/common/mpi_utils.hpp"
+#include "fsi/common/write_failure.hpp"
 
 namespace fsi::common {
 namespace {
@@ -55,7 +56,7 @@ QoiWriter::QoiWriter(MPI_Comm comm, std::filesystem::path file, std::vector<std:
       }
     }
   }
-  collective_check(comm, problem.empty(), problem);
+  collective_output_check(comm, problem.empty(), problem);
 }
 
 void QoiWriter::write_row(std::span<const double> values) {
@@ -73,8 +74,12 @@ void QoiWriter::write_row(std::span<const double> values) {
     row += format_double_exact(values[i]);
   }
   row += '\n';
-  FSI_CHECK(std::fputs(row.c_str(), out_.get()) >= 0 && std::fflush(out_.get()) == 0,
-            file_.string() << ": cannot write a row (" << std::strerror(errno) << ")");
+  // Rank 0 alone writes this file: its failure is raised there alone (OutputFailed, error.hpp).
+  if (std::fputs(row.c_str(), out_.get()) < 0 || std::fflush(out_.get()) != 0) {
+    const std::string os = std::strerror(errno);
+    throw OutputFailed(
+        file_.string() + ": cannot write a row (" + write_failure_cause(file_, os) + ")", false);
+  }
 }
 
 }  // namespace fsi::common

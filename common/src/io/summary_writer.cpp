@@ -111,7 +111,7 @@ void SummaryWriter::write(MPI_Comm comm, const std::filesystem::path& file) cons
       problem = e.what();
     }
   }
-  collective_check(comm, problem.empty(), problem);
+  collective_output_check(comm, problem.empty(), problem);
 }
 
 }  // namespace fsi::common

@@ -157,7 +157,7 @@ XdmfWriter::XdmfWriter(MPI_Comm comm, const std::filesystem::path& output_dir, s
           output_dir.string() + ": cannot prepare the output directory (" + ec.message() + ")";
     }
   }
-  collective_check(comm_, setup_problem.empty(), setup_problem);
+  collective_output_check(comm_, setup_problem.empty(), setup_problem);
   file_ = hdf5::create_file(comm_, h5_path_);
   write_mesh(local, global_node, global_cell);
 }
@@ -358,7 +358,7 @@ void XdmfWriter::end_step() {
       problem = e.what();
     }
   }
-  collective_check(comm_, problem.empty(), problem);
+  collective_output_check(comm_, problem.empty(), problem);
 }
 
 std::string XdmfWriter::xdmf_text() const {

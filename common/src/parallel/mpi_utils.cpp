@@ -25,15 +25,18 @@ bool all_ranks_true(MPI_Comm comm, bool local_value) {
   return all == 1;
 }
 
-void collective_check(MPI_Comm comm, bool local_ok, const std::string& local_message) {
+namespace {
+
+/// The message of the lowest failing rank, prefixed with its rank, on every rank; "" when every
+/// rank passed. One reduction in the common case.
+std::string first_failure(MPI_Comm comm, bool local_ok, const std::string& local_message) {
   const int rank = comm_rank(comm);
   const int size = comm_size(comm);
-  // The lowest failing rank, or size when every rank passed: one reduction in the common case.
   int candidate = local_ok ? size : rank;
   int first_failing = size;
   MPI_Allreduce(&candidate, &first_failing, 1, MPI_INT, MPI_MIN, comm);
   if (first_failing == size) {
-    return;
+    return "";
   }
   int length = rank == first_failing ? static_cast<int>(local_message.size()) : 0;
   MPI_Bcast(&length, 1, MPI_INT, first_failing, comm);
@@ -42,7 +45,19 @@ void collective_check(MPI_Comm comm, bool local_ok, const std::string& local_mes
   if (size > 1) {
     message = "rank " + std::to_string(first_failing) + ": " + message;
   }
-  throw Error(message);
+  return message.empty() ? std::string("(a check failed without a message)") : message;
+}
+
+}  // namespace
+
+void collective_check(MPI_Comm comm, bool local_ok, const std::string& local_message) {
+  if (std::string message = first_failure(comm, local_ok, local_message); !message.empty())
+    throw Error(message);
+}
+
+void collective_output_check(MPI_Comm comm, bool local_ok, const std::string& local_message) {
+  if (std::string message = first_failure(comm, local_ok, local_message); !message.empty())
+    throw OutputFailed(message, true);
 }
 
 }  // namespace fsi::common

@@ -67,6 +67,17 @@ int program_main(int argc, char** argv, const Program& program) {
     // wait for them until mpirun ends the job (partner_gone.hpp). Outputs are closed already.
     common::exit_without_finalize(name, e.what(), common::first_rank_of_program(),
                                   common::ErrorScope::collective);
+  } catch (const common::OutputFailed& e) {
+    // A write of the output failed (disk full, a file size limit, a removed directory). Leave
+    // without MPI_Finalize: HDF5 closes its open files from MPI_Finalize, and one whose write
+    // failed can crash there (seen: a segmentation fault in H5F__close_cb on every rank), and a
+    // file of rank 0 alone (qoi.csv) fails there alone while the other ranks wait in the next
+    // collective. mpirun then ends the job, the partner program with it, with this status.
+    // Everything written before (each completed output step, each committed checkpoint) is on
+    // disk: those were flushed or renamed into place when they completed.
+    common::exit_without_finalize(
+        name, e.what(), common::first_rank_of_program(),
+        e.on_every_rank() ? common::ErrorScope::collective : common::ErrorScope::maybe_local);
   } catch (const common::Error& e) {
     // Before a driver runs (the command line, a config that does not parse) the partner of an
     // MPMD job waits for this program while connecting: leave as error_before_coupling.hpp says.

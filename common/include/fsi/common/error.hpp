@@ -1,12 +1,10 @@
 #pragma once
-// Two tiers of checks (see STYLE.md):
+// Two tiers of checks:
 //  * FSI_CHECK: user errors (bad config, bad mesh, unstable run). Always on; throws
-//  fsi::common::Error
-//    whose message says what and where. Only main() catches, prints, flushes output and exits
-//    non-zero.
+//    fsi::common::Error, whose message says what and where. Only main() catches, prints, flushes
+//    the output and exits non-zero.
 //  * FSI_ASSERT: internal invariants. Always on too (the cost is negligible outside inner loops);
-//  throws
-//    InternalError naming the source location, the condition and the MPI rank.
+//    throws InternalError naming the source location, the condition and the MPI rank.
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -17,6 +15,21 @@ namespace fsi::common {
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// Writing the run's output failed (qoi.csv, summary.yaml, XDMF/HDF5, a checkpoint): a full disk,
+/// a file size limit, a removed directory. The message names the file and the operating system's
+/// error. The run cannot go on without losing what it computes, so the programs end the whole job
+/// (coupler/src/protocol/program_main.cpp). `on_every_rank`: every rank of the program raised it
+/// (a collective check), or this rank alone (a file only rank 0 writes).
+class OutputFailed : public Error {
+ public:
+  OutputFailed(const std::string& what, bool on_every_rank)
+      : Error(what), on_every_rank_(on_every_rank) {}
+  [[nodiscard]] bool on_every_rank() const { return on_every_rank_; }
+
+ private:
+  bool on_every_rank_;
 };
 
 /// A broken invariant inside the code: a bug, not a user error.

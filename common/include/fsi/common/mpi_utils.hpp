@@ -46,6 +46,9 @@ inline MPI_Datatype mpi_datatype<char>() {
 /// @note Collective over comm.
 void collective_check(MPI_Comm comm, bool local_ok, const std::string& local_message);
 
+/// collective_check for a failed write of the run's output: throws OutputFailed (on every rank).
+void collective_output_check(MPI_Comm comm, bool local_ok, const std::string& local_message);
+
 /// @brief True on every rank when local_value is true on every rank (logical AND over comm).
 /// @note Collective over comm.
 bool all_ranks_true(MPI_Comm comm, bool local_value);
