@@ -40,9 +40,10 @@ int main(int argc, char** argv) {
     const double bytes = 3.0 * 8.0 * static_cast<double>(n) * ranks;
     std::printf("ranks %d, %zu doubles per array per rank, best of %d: %.3f ms\n", ranks, n,
                 repetitions, best * 1e3);
-    std::printf("triad bandwidth: %.2f GB/s (3 arrays), %.2f GB/s counting write-allocate "
-                "(check %.0f)\n",
-                bytes / best * 1e-9, bytes * 4.0 / 3.0 / best * 1e-9, sum);
+    std::printf(
+        "triad bandwidth: %.2f GB/s (3 arrays), %.2f GB/s counting write-allocate "
+        "(check %.0f)\n",
+        bytes / best * 1e-9, bytes * 4.0 / 3.0 / best * 1e-9, sum);
   }
   MPI_Finalize();
   return 0;
