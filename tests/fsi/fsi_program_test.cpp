@@ -17,49 +17,16 @@
 
 #include "fsi/postprocess/qoi_table.hpp"
 #include "fsi/postprocess/solid_series.hpp"
+#include "program_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path env_path(const char* name) {
-  const char* value = std::getenv(name);
-  return value ? fs::path(value) : fs::path();
-}
-
-struct ProgramRun {
-  int status = -1;
-  std::string output;
-  fs::path dir;
-};
-
-/// Run a shell command; its status and its output (stdout and stderr).
-ProgramRun run_command(const std::string& command) {
-  ProgramRun run;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe)
-    return run;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  return run;
-}
-
-/// Run fsirun on a scene (default: configs/fsi-tiny) into a fresh directory of the build tree.
-ProgramRun fsirun(const std::string& name, const std::vector<std::string>& args,
-                  const std::string& scene = "fsi-tiny") {
-  const fs::path dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" / name;
-  fs::remove_all(dir);  // this test's own directory, so the run never needs --force
-  std::ostringstream cmd;
-  cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsirun").string() << "' '"
-      << (env_path("FSI_SOURCE_DIR") / "configs" / scene).string() << "' --no-plot --output '"
-      << dir.string() << "'";
-  for (const auto& a : args) cmd << " '" << a << "'";
-  ProgramRun run = run_command(cmd.str());
-  run.dir = dir;
-  return run;
-}
+using fsi::test::env_path;
+using fsi::test::fsirun;
+using fsi::test::ProgramRun;
+using fsi::test::run_command;
 
 /// The last row of the solid's series: the tip displacement at the end of the run.
 std::array<double, 2> final_tip(const ProgramRun& run) {
@@ -383,17 +350,19 @@ TEST(FsiStability, StronglyDeformingFlagKeepsPositiveJacobianOrStopsNamingTheCel
   }
   EXPECT_GT(largest, 0.1) << "the tip moved at most " << largest << " m: no strong deformation";
   EXPECT_TRUE(all_finite(fsi::postprocess::read_solid_series(run.dir / "solid-qoi.csv")));
-  if (run.status != 0) {
-    EXPECT_EQ(run.status, 1) << "a clean stop (user-level error), not a crash:\n" << run.output;
-    EXPECT_NE(run.output.find("solid: error: step "), std::string::npos) << run.output;
-    EXPECT_NE(run.output.find("(tri6) is inverted"), std::string::npos) << run.output;
-    EXPECT_NE(run.output.find("the last good state (step "), std::string::npos) << run.output;
-    // solid.xdmf holds a state after t = 0 (output.every is 0 in fsi-tiny: only the initial
-    // state would be there otherwise).
-    std::ifstream xdmf(run.dir / "solid.xdmf");
-    const std::string text((std::istreambuf_iterator<char>(xdmf)), {});
-    EXPECT_NE(text.find("Time Value=\"0\""), text.rfind("Time Value=")) << text;
-  }
+  // This flag folds until a cell would invert (measured at t = 0.2 s): the run must stop there,
+  // cleanly. A run that ends normally would mean the check no longer sees the inversion, or the
+  // flag no longer folds this far; either needs a look, not a pass.
+  ASSERT_EQ(run.status, 1) << "a clean stop (user-level error), not a crash or a finished run:\n"
+                           << run.output;
+  EXPECT_NE(run.output.find("solid: error: step "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("(tri6) is inverted"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the last good state (step "), std::string::npos) << run.output;
+  // solid.xdmf holds a state after t = 0 (output.every is 0 in fsi-tiny: only the initial
+  // state would be there otherwise).
+  std::ifstream xdmf(run.dir / "solid.xdmf");
+  const std::string text((std::istreambuf_iterator<char>(xdmf)), {});
+  EXPECT_NE(text.find("Time Value=\"0\""), text.rfind("Time Value=")) << text;
 }
 
 // --- The launcher

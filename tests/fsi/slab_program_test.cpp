@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fsi/postprocess/qoi_table.hpp"
+#include "program_run.hpp"
 
 namespace {
 
@@ -24,43 +25,22 @@ namespace fs = std::filesystem;
 using fsi::postprocess::QoiTable;
 using fsi::postprocess::read_qoi_table;
 
-fs::path env_path(const char* name) {
-  const char* value = std::getenv(name);
-  return value ? fs::path(value) : fs::path();
-}
-
-struct CoupledRun {
-  int status = -1;
-  std::string output;
-  fs::path dir;
-};
+using fsi::test::env_path;
+using CoupledRun = fsi::test::ProgramRun;
 
 /// fsirun on configs/<scene> with `fluid_ranks` fluid ranks, `steps` steps of dt = 2e-5 s (both
 /// scenes at the same step: fixed, not the automatic one), into a fresh directory of the build
-/// tree.
-/// points: the solid's coupling points (solid.coupling.points: nodes, the scenes' own, or
+/// tree. points: the solid's coupling points (solid.coupling.points: nodes, the scenes' own, or
 /// quadrature).
 CoupledRun fsirun(const std::string& scene, int fluid_ranks, int steps,
                   const std::string& points = "nodes") {
-  CoupledRun run;
-  run.dir = env_path("FSI_BINARY_DIR") / "tests" / "fsi_runs" /
-            ("slab_" + scene + "_" + points + "_np" + std::to_string(fluid_ranks) + "_" +
-             std::to_string(steps));
-  fs::remove_all(run.dir);
-  std::ostringstream cmd;
-  cmd << "'" << (env_path("FSI_BINARY_DIR") / "bin" / "fsirun").string() << "' '"
-      << (env_path("FSI_SOURCE_DIR") / "configs" / scene).string() << "' --no-plot --output '"
-      << run.dir.string() << "' --np-fluid " << fluid_ranks
-      << " --set time.dt=2e-5 --set time.end_time=" << 2e-5 * steps
-      << " --set solid.coupling.points=" << points << " 2>&1";
-  FILE* pipe = popen(cmd.str().c_str(), "r");
-  if (!pipe)
-    return run;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  return run;
+  std::ostringstream end_time;
+  end_time << "time.end_time=" << 2e-5 * steps;
+  return fsi::test::fsirun("slab_" + scene + "_" + points + "_np" + std::to_string(fluid_ranks) +
+                               "_" + std::to_string(steps),
+                           {"--np-fluid", std::to_string(fluid_ranks), "--set", "time.dt=2e-5",
+                            "--set", end_time.str(), "--set", "solid.coupling.points=" + points},
+                           scene);
 }
 
 constexpr double kSlabThickness = 0.04;  // configs/fsi-tiny-slab/fluid.geo: t = 2 h
