@@ -62,7 +62,8 @@ std::optional<CoupledSolidSettings> read_coupled_solid_settings(common::config::
                             .doc(
                                 "points: quadrature: degree of the cell rule whose points couple "
                                 "(4: 6 points per triangle, 14 per tetrahedron; >= 4 reproduces a "
-                                "P2 velocity field exactly)")
+                                "P2 velocity field exactly; tabulated to 6 on triangles, to 5 "
+                                "on tetrahedra)")
                             .min(1)
                             .max(6)
                             .or_default(s.quadrature_degree);
