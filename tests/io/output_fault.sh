@@ -18,36 +18,33 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL ($case_name): $*"; exit 1; }
 show() { echo "--- $1"; cat "$1"; }
 expect_in() { grep -qF -- "$1" "$2" || { show "$2"; fail "'$1' not in $2"; }; }
-# The words that run a program under a file size limit of $1 KiB with SIGXFSZ ignored, in the
-# array `limited` (the program and its arguments follow).
-limit_to() {
-  limited=(bash -c "trap '' XFSZ; ulimit -f $1; exec \"\$0\" \"\$@\"")
+# The fluid on $2 ranks under a file size limit of $1 KiB with SIGXFSZ ignored, with the
+# fluid's arguments after them, then (after a ':') the rest of an MPMD command line; its output
+# in run.log, its status in `code`, at most 120 s.
+run_fluid_limited() {
+  local kib=$1 ranks=$2
+  shift 2
+  timeout 120 "$MPIEXEC" --oversubscribe -np "$ranks" \
+    bash -c "trap '' XFSZ; ulimit -f $kib; exec \"\$0\" \"\$@\"" "$bin/fluid" "$@" \
+    > run.log 2>&1
+  code=$?
 }
 
 start=$(date +%s)
 case $case_name in
 xdmf)
-  limit_to 100
-  timeout 120 "$MPIEXEC" -np 2 --oversubscribe "${limited[@]}" "$bin/fluid" \
-    "$src/configs/dfg-2d-1/fluid.yaml" --set mesh.size=0.01 --set time.end_time=2 \
-    --set output.every=5 --output out > run.log 2>&1
-  code=$?
+  run_fluid_limited 100 2 "$src/configs/dfg-2d-1/fluid.yaml" --set mesh.size=0.01 \
+    --set time.end_time=2 --set output.every=5 --output out
   file=out/fluid.h5 message="out/fluid.h5: HDF5 cannot write dataset"
   ;;
 qoi)
-  limit_to 8
-  timeout 120 "$MPIEXEC" -np 2 --oversubscribe "${limited[@]}" "$bin/fluid" \
-    "$src/tests/badinput/cases/fluid_valid.yaml" --set time.end_time=50 --set output.every=0 \
-    --set output.qoi_every=1 --output out > run.log 2>&1
-  code=$?
+  run_fluid_limited 8 2 "$src/tests/badinput/cases/fluid_valid.yaml" --set time.end_time=50 \
+    --set output.every=0 --set output.qoi_every=1 --output out
   file=out/qoi.csv message="out/qoi.csv: cannot write a row (it is"
   ;;
 coupled)
-  limit_to 300
-  timeout 120 "$MPIEXEC" --oversubscribe -np 1 "${limited[@]}" "$bin/fluid" \
-    "$src/configs/fsi-tiny/fluid.yaml" --set output.every=1 --output out \
-    : -np 1 "$bin/solid" "$src/configs/fsi-tiny/solid.yaml" --output out > run.log 2>&1
-  code=$?
+  run_fluid_limited 300 1 "$src/configs/fsi-tiny/fluid.yaml" --set output.every=1 --output out \
+    : -np 1 "$bin/solid" "$src/configs/fsi-tiny/solid.yaml" --output out
   file=out/fluid.h5 message="out/fluid.h5: HDF5 cannot write dataset"
   ;;
 *) fail "unknown case" ;;
